@@ -1,0 +1,163 @@
+package org.rigidparts.core;
+
+import java.util.function.IntConsumer;
+
+/**
+ * A uniform grid over the points of a {@link PointSet}, for nearest-neighbour
+ * and radius queries in expected O(1) each when the cell size is of the order
+ * of the point spacing. Points are bucketed once by a counting sort, so the
+ * index holds only int arrays.
+ */
+public final class GridIndex {
+    private final PointSet points;
+    private final double cellSize;
+    private final double originX;
+    private final double originY;
+    private final int nx;
+    private final int ny;
+    /** cellStart[c] .. cellStart[c+1]-1 are the slots of cell c in {@link #items}. */
+    private final int[] cellStart;
+    private final int[] items;
+
+    public GridIndex(PointSet points, double cellSize) {
+        if (!(cellSize > 0)) {
+            throw new IllegalArgumentException("cell size must be positive: " + cellSize);
+        }
+        this.points = points;
+        int n = points.size();
+        double[] b = points.bounds();
+        if (n == 0) {
+            b = new double[] {0, 0, 0, 0};
+        }
+        // Keep the grid to at most ~4n cells so memory stays linear even for a poor cell size.
+        double area = Math.max(1.0, (b[2] - b[0] + 1) * (b[3] - b[1] + 1));
+        double minCell = Math.sqrt(area / Math.max(4.0 * n, 1.0));
+        this.cellSize = Math.max(cellSize, minCell);
+        this.originX = b[0];
+        this.originY = b[1];
+        this.nx = (int) Math.floor((b[2] - b[0]) / this.cellSize) + 1;
+        this.ny = (int) Math.floor((b[3] - b[1]) / this.cellSize) + 1;
+        int cells = nx * ny;
+        cellStart = new int[cells + 1];
+        int[] cellOf = new int[n];
+        for (int i = 0; i < n; i++) {
+            int c = cellIndex(points.x(i), points.y(i));
+            cellOf[i] = c;
+            cellStart[c + 1]++;
+        }
+        for (int c = 0; c < cells; c++) {
+            cellStart[c + 1] += cellStart[c];
+        }
+        items = new int[n];
+        int[] fill = new int[cells];
+        for (int i = 0; i < n; i++) {
+            int c = cellOf[i];
+            items[cellStart[c] + fill[c]++] = i;
+        }
+    }
+
+    /** An index whose cell size suits the point density when the spacing is not yet known. */
+    public static GridIndex withDefaultCells(PointSet points) {
+        double[] b = points.bounds();
+        int n = Math.max(1, points.size());
+        double extent = points.size() == 0 ? 1 : Math.max(b[2] - b[0], b[3] - b[1]) + 1;
+        // For points along a curve of length ~ 4 * extent this gives a few points per cell.
+        return new GridIndex(points, Math.max(1.0, 8.0 * extent / n));
+    }
+
+    public PointSet points() {
+        return points;
+    }
+
+    public double cellSize() {
+        return cellSize;
+    }
+
+    private int cellIndex(double x, double y) {
+        int cx = clamp((int) Math.floor((x - originX) / cellSize), nx);
+        int cy = clamp((int) Math.floor((y - originY) / cellSize), ny);
+        return cy * nx + cx;
+    }
+
+    private static int clamp(int v, int n) {
+        return v < 0 ? 0 : (v >= n ? n - 1 : v);
+    }
+
+    /** Index of the nearest point to (qx, qy), or -1 when the set is empty. */
+    public int nearest(double qx, double qy) {
+        return nearestExcluding(qx, qy, -1);
+    }
+
+    /** Index of the nearest point other than {@code exclude}, or -1 when there is none. */
+    public int nearestExcluding(double qx, double qy, int exclude) {
+        if (items.length == 0 || (items.length == 1 && exclude == items[0])) {
+            return -1;
+        }
+        int cx = (int) Math.floor((qx - originX) / cellSize);
+        int cy = (int) Math.floor((qy - originY) / cellSize);
+        // Chebyshev distance, in cells, from the query cell to the grid.
+        int rStart = Math.max(0, Math.max(Math.max(-cx, cx - (nx - 1)), Math.max(-cy, cy - (ny - 1))));
+        int rEnd = Math.max(Math.max(Math.abs(cx), Math.abs(cx - (nx - 1))),
+                Math.max(Math.abs(cy), Math.abs(cy - (ny - 1))));
+        int best = -1;
+        double bestD2 = Double.POSITIVE_INFINITY;
+        for (int r = rStart; r <= rEnd; r++) {
+            int y0 = cy - r, y1 = cy + r;
+            for (int gy = Math.max(0, y0); gy <= Math.min(ny - 1, y1); gy++) {
+                boolean edgeRow = gy == y0 || gy == y1;
+                int step = edgeRow ? 1 : 2 * r;
+                for (int gx = cx - r; gx <= cx + r; gx += Math.max(1, step)) {
+                    if (gx < 0 || gx >= nx) {
+                        continue;
+                    }
+                    int c = gy * nx + gx;
+                    for (int s = cellStart[c]; s < cellStart[c + 1]; s++) {
+                        int i = items[s];
+                        if (i == exclude) {
+                            continue;
+                        }
+                        double dx = points.x(i) - qx, dy = points.y(i) - qy;
+                        double d2 = dx * dx + dy * dy;
+                        if (d2 < bestD2 || (d2 == bestD2 && i < best)) {
+                            bestD2 = d2;
+                            best = i;
+                        }
+                    }
+                }
+            }
+            // Every point in ring r+1 or beyond is at least r * cellSize away.
+            if (best >= 0 && bestD2 <= (r * cellSize) * (r * cellSize)) {
+                break;
+            }
+        }
+        return best;
+    }
+
+    /** Calls {@code action} with every point within {@code radius} of (qx, qy), inclusive. */
+    public void forEachWithin(double qx, double qy, double radius, IntConsumer action) {
+        if (items.length == 0) {
+            return;
+        }
+        double r2 = radius * radius;
+        int x0 = (int) Math.floor((qx - radius - originX) / cellSize);
+        int x1 = (int) Math.floor((qx + radius - originX) / cellSize);
+        int y0 = (int) Math.floor((qy - radius - originY) / cellSize);
+        int y1 = (int) Math.floor((qy + radius - originY) / cellSize);
+        x0 = Math.max(0, x0);
+        y0 = Math.max(0, y0);
+        x1 = Math.min(nx - 1, x1);
+        y1 = Math.min(ny - 1, y1);
+        for (int gy = y0; gy <= y1; gy++) {
+            for (int gx = x0; gx <= x1; gx++) {
+                int c = gy * nx + gx;
+                for (int s = cellStart[c]; s < cellStart[c + 1]; s++) {
+                    int i = items[s];
+                    double dx = points.x(i) - qx, dy = points.y(i) - qy;
+                    if (dx * dx + dy * dy <= r2) {
+                        action.accept(i);
+                    }
+                }
+            }
+        }
+    }
+}

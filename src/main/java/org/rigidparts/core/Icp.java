@@ -1,0 +1,170 @@
+package org.rigidparts.core;
+
+/**
+ * Iterative closest point registration of one cluster onto another
+ * (thesis 3.5.6): nearest-neighbour association, then a closed-form rigid
+ * {@link Procrustes} fit, repeated while the error falls. The error is the
+ * mean squared distance per point, e_avg of thesis eq. 3.3.
+ */
+public final class Icp {
+    private final int maxIterations;
+    private final double cellSize;
+    private final double trim;
+
+    /**
+     * @param maxIterations upper bound on association/fit rounds
+     * @param cellSize grid cell size for the nearest-neighbour index, about the point spacing
+     */
+    public Icp(int maxIterations, double cellSize) {
+        this(maxIterations, cellSize, 0.0);
+    }
+
+    /**
+     * @param trim share of the largest residuals, in [0, 0.5), left out of the
+     *        reported errors (0 = the plain mean of eq. 3.3)
+     */
+    public Icp(int maxIterations, double cellSize, double trim) {
+        if (maxIterations < 1) {
+            throw new IllegalArgumentException("maxIterations must be at least 1");
+        }
+        if (!(trim >= 0 && trim < 0.5)) {
+            throw new IllegalArgumentException("trim must be in [0, 0.5): " + trim);
+        }
+        this.maxIterations = maxIterations;
+        this.cellSize = cellSize;
+        this.trim = trim;
+    }
+
+    /** Outcome of one registration. */
+    public static final class Result {
+        private final RigidTransform transform;
+        private final double forwardError;
+        private final double backwardError;
+        private final int iterations;
+
+        Result(RigidTransform transform, double forwardError, double backwardError, int iterations) {
+            this.transform = transform;
+            this.forwardError = forwardError;
+            this.backwardError = backwardError;
+            this.iterations = iterations;
+        }
+
+        /** Transform from the source cluster (pose 1) to the target cluster (pose 2). */
+        public RigidTransform transform() {
+            return transform;
+        }
+
+        /** e_avg from each transformed source point to its nearest target point (eq. 3.3). */
+        public double forwardError() {
+            return forwardError;
+        }
+
+        /** e_avg from each target point to its nearest transformed source point. */
+        public double backwardError() {
+            return backwardError;
+        }
+
+        /**
+         * The larger of both directions, so that surplus points on either side
+         * count (thesis 3.2 leaves surplus target points out).
+         */
+        public double symmetricError() {
+            return Math.max(forwardError, backwardError);
+        }
+
+        public int iterations() {
+            return iterations;
+        }
+    }
+
+    /** Registers src onto dst, both given whole, starting from {@code initial}. */
+    public Result register(PointSet src, PointSet dst, RigidTransform initial) {
+        return register(src, dst, new GridIndex(dst, cellSize), initial);
+    }
+
+    /** Registers src onto dst, reusing an index already built over dst. */
+    public Result register(PointSet src, PointSet dst, GridIndex dstIndex, RigidTransform initial) {
+        int n = src.size();
+        if (n == 0 || dst.size() == 0) {
+            return new Result(initial, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, 0);
+        }
+        int[] identity = new int[n];
+        for (int i = 0; i < n; i++) {
+            identity[i] = i;
+        }
+        int[] match = new int[n];
+        RigidTransform current = initial;
+        RigidTransform best = initial;
+        double bestError = forward(src, dstIndex, current, match);
+        int it = 0;
+        while (it < maxIterations) {
+            it++;
+            RigidTransform next = Procrustes.fit(src, identity, dst, match, n);
+            int[] nextMatch = new int[n];
+            double err = forward(src, dstIndex, next, nextMatch);
+            if (!(err < bestError * (1 - 1e-9))) {
+                break; // no further gain: the association is stable
+            }
+            bestError = err;
+            best = next;
+            current = next;
+            match = nextMatch;
+        }
+        double forward = trim > 0 ? trimmedForward(src, dstIndex, best) : bestError;
+        double backward = backward(src, dst, best);
+        return new Result(best, forward, backward, it);
+    }
+
+    /** Mean squared nearest-neighbour distance of T(src) to dst; fills match. */
+    private static double forward(PointSet src, GridIndex dstIndex, RigidTransform t, int[] match) {
+        PointSet dst = dstIndex.points();
+        double sum = 0;
+        for (int i = 0; i < src.size(); i++) {
+            double x = t.applyX(src.x(i), src.y(i));
+            double y = t.applyY(src.x(i), src.y(i));
+            int j = dstIndex.nearest(x, y);
+            match[i] = j;
+            double dx = dst.x(j) - x, dy = dst.y(j) - y;
+            sum += dx * dx + dy * dy;
+        }
+        return sum / src.size();
+    }
+
+    private double trimmedForward(PointSet src, GridIndex dstIndex, RigidTransform t) {
+        PointSet dst = dstIndex.points();
+        double[] d2 = new double[src.size()];
+        for (int i = 0; i < src.size(); i++) {
+            double x = t.applyX(src.x(i), src.y(i));
+            double y = t.applyY(src.x(i), src.y(i));
+            int j = dstIndex.nearest(x, y);
+            d2[i] = (dst.x(j) - x) * (dst.x(j) - x) + (dst.y(j) - y) * (dst.y(j) - y);
+        }
+        return trimmedMean(d2);
+    }
+
+    private double backward(PointSet src, PointSet dst, RigidTransform t) {
+        PointSet moved = src.transformed(t);
+        GridIndex movedIndex = new GridIndex(moved, cellSize);
+        double[] d2 = new double[dst.size()];
+        for (int j = 0; j < dst.size(); j++) {
+            int i = movedIndex.nearest(dst.x(j), dst.y(j));
+            double dx = moved.x(i) - dst.x(j), dy = moved.y(i) - dst.y(j);
+            d2[j] = dx * dx + dy * dy;
+        }
+        return trimmedMean(d2);
+    }
+
+    /** Mean of the values after leaving out the largest {@code trim} share. */
+    private double trimmedMean(double[] values) {
+        int keep = values.length;
+        if (trim > 0) {
+            java.util.Arrays.sort(values);
+            keep = Math.max(1, (int) Math.ceil((1 - trim) * values.length));
+        }
+        double sum = 0;
+        for (int i = 0; i < keep; i++) {
+            sum += values[i];
+        }
+        return sum / keep;
+    }
+}

@@ -1,0 +1,47 @@
+package org.rigidparts.core;
+
+/**
+ * Closed-form least-squares rigid fit between paired 2D points (orthogonal
+ * Procrustes, restricted to proper rotations). Used by ICP (thesis 3.5.6).
+ */
+public final class Procrustes {
+    private Procrustes() {
+    }
+
+    /**
+     * The rigid transform T minimising sum |T(a_k) - b_k|^2 over the given pairs,
+     * with a_k = (ax[ia[k]], ay[ia[k]]) and b_k = (bx[ib[k]], by[ib[k]]).
+     * Returns the identity for fewer than one pair.
+     */
+    public static RigidTransform fit(PointSet a, int[] ia, PointSet b, int[] ib, int count) {
+        if (count <= 0) {
+            return RigidTransform.IDENTITY;
+        }
+        double cax = 0, cay = 0, cbx = 0, cby = 0;
+        for (int k = 0; k < count; k++) {
+            cax += a.x(ia[k]);
+            cay += a.y(ia[k]);
+            cbx += b.x(ib[k]);
+            cby += b.y(ib[k]);
+        }
+        cax /= count;
+        cay /= count;
+        cbx /= count;
+        cby /= count;
+        double dot = 0, cross = 0;
+        for (int k = 0; k < count; k++) {
+            double ux = a.x(ia[k]) - cax, uy = a.y(ia[k]) - cay;
+            double vx = b.x(ib[k]) - cbx, vy = b.y(ib[k]) - cby;
+            dot += ux * vx + uy * vy;
+            cross += ux * vy - uy * vx;
+        }
+        double angle = (dot == 0 && cross == 0) ? 0 : Math.atan2(cross, dot);
+        double c = Math.cos(angle), s = Math.sin(angle);
+        return new RigidTransform(angle, cbx - (c * cax - s * cay), cby - (s * cax + c * cay));
+    }
+
+    /** Fit over pairs given by two equally long index arrays. */
+    public static RigidTransform fit(PointSet a, int[] ia, PointSet b, int[] ib) {
+        return fit(a, ia, b, ib, Math.min(ia.length, ib.length));
+    }
+}

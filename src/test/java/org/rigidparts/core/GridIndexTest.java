@@ -1,0 +1,74 @@
+package org.rigidparts.core;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Random;
+import org.junit.jupiter.api.Test;
+
+class GridIndexTest {
+    private static PointSet random(int n, long seed, double extent) {
+        Random r = new Random(seed);
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            x[i] = Math.floor(r.nextDouble() * extent);
+            y[i] = Math.floor(r.nextDouble() * extent);
+        }
+        return new PointSet(x, y);
+    }
+
+    private static double d2(PointSet p, int i, double x, double y) {
+        return (p.x(i) - x) * (p.x(i) - x) + (p.y(i) - y) * (p.y(i) - y);
+    }
+
+    @Test
+    void nearestAgreesWithBruteForceInsideAndOutsideTheGrid() {
+        PointSet p = random(500, 1, 300);
+        Random q = new Random(2);
+        for (double cell : new double[] {1, 7, 40, 1000}) {
+            GridIndex index = new GridIndex(p, cell);
+            for (int t = 0; t < 300; t++) {
+                double x = q.nextDouble() * 600 - 150, y = q.nextDouble() * 600 - 150;
+                double best = Double.POSITIVE_INFINITY;
+                for (int i = 0; i < p.size(); i++) {
+                    best = Math.min(best, d2(p, i, x, y));
+                }
+                assertEquals(best, d2(p, index.nearest(x, y), x, y), 1e-9, "cell " + cell);
+            }
+        }
+    }
+
+    @Test
+    void nearestExcludingSkipsTheQueryPoint() {
+        PointSet p = new PointSet(new double[] {0, 5, 20}, new double[] {0, 0, 0});
+        GridIndex index = new GridIndex(p, 2);
+        assertEquals(1, index.nearestExcluding(0, 0, 0));
+        assertEquals(0, index.nearest(0, 0));
+        assertEquals(-1, new GridIndex(new PointSet(new double[] {1}, new double[] {1}), 1).nearestExcluding(1, 1, 0));
+    }
+
+    @Test
+    void radiusQueryFindsExactlyThePointsWithinTheRadius() {
+        PointSet p = random(800, 3, 200);
+        GridIndex index = new GridIndex(p, 6);
+        Random q = new Random(4);
+        for (int t = 0; t < 100; t++) {
+            double x = q.nextDouble() * 200, y = q.nextDouble() * 200, r = q.nextDouble() * 30;
+            boolean[] found = new boolean[p.size()];
+            index.forEachWithin(x, y, r, i -> found[i] = true);
+            for (int i = 0; i < p.size(); i++) {
+                assertEquals(d2(p, i, x, y) <= r * r, found[i]);
+            }
+        }
+    }
+
+    @Test
+    void emptySetHasNoNeighbours() {
+        GridIndex index = new GridIndex(new PointSet(new double[0], new double[0]), 1);
+        assertEquals(-1, index.nearest(3, 4));
+        int[] count = {0};
+        index.forEachWithin(0, 0, 10, i -> count[0]++);
+        assertEquals(0, count[0]);
+        assertTrue(index.cellSize() > 0);
+    }
+}
