@@ -1,0 +1,114 @@
+package org.rigidparts.generate;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+
+/**
+ * A tree of rigid parts joined by ball-joint discs, posed by forward
+ * kinematics. Each non-root part hangs from a joint fixed in its parent's
+ * frame; its own frame has the origin at that joint and its x axis along the
+ * bone at the rest angle.
+ */
+public final class ArticulatedModel {
+    /** One rigid part: its parent (-1 for the root), joint, rest angle and shapes. */
+    public static final class PartSpec {
+        final String name;
+        final int parent;
+        final double jointX;
+        final double jointY;
+        final double restAngle;
+        final double discRadius;
+        final List<Ellipse> shapes;
+
+        PartSpec(String name, int parent, double jointX, double jointY, double restAngle, double discRadius,
+                List<Ellipse> shapes) {
+            this.name = name;
+            this.parent = parent;
+            this.jointX = jointX;
+            this.jointY = jointY;
+            this.restAngle = restAngle;
+            this.discRadius = discRadius;
+            this.shapes = Collections.unmodifiableList(new ArrayList<>(shapes));
+        }
+
+        public String name() {
+            return name;
+        }
+
+        public int parent() {
+            return parent;
+        }
+    }
+
+    private final String name;
+    private final List<PartSpec> parts;
+
+    private ArticulatedModel(String name, List<PartSpec> parts) {
+        this.name = name;
+        this.parts = Collections.unmodifiableList(parts);
+    }
+
+    public String name() {
+        return name;
+    }
+
+    public List<PartSpec> parts() {
+        return parts;
+    }
+
+    public int partCount() {
+        return parts.size();
+    }
+
+    /** A copy with every length multiplied by {@code s}. */
+    public ArticulatedModel scaled(double s) {
+        List<PartSpec> out = new ArrayList<>();
+        for (PartSpec p : parts) {
+            List<Ellipse> shapes = new ArrayList<>();
+            for (Ellipse e : p.shapes) {
+                shapes.add(e.scaled(s));
+            }
+            out.add(new PartSpec(p.name, p.parent, p.jointX * s, p.jointY * s, p.restAngle, p.discRadius * s,
+                    shapes));
+        }
+        return new ArticulatedModel(name, out);
+    }
+
+    /** Builds a model part by part; parents must be added before their children. */
+    public static final class Builder {
+        private final String name;
+        private final List<PartSpec> parts = new ArrayList<>();
+
+        public Builder(String name) {
+            this.name = name;
+        }
+
+        /** Adds the root part; returns its index. */
+        public int root(String partName, Ellipse... shapes) {
+            if (!parts.isEmpty()) {
+                throw new IllegalStateException("the root must be the first part");
+            }
+            parts.add(new PartSpec(partName, -1, 0, 0, 0, 0, java.util.Arrays.asList(shapes)));
+            return 0;
+        }
+
+        /**
+         * Adds a part hanging from a joint at (jx, jy) in the parent's frame, with
+         * its bone at {@code restDegrees} from the parent's x axis.
+         */
+        public int child(String partName, int parent, double jx, double jy, double restDegrees, double discRadius,
+                Ellipse... shapes) {
+            if (parent < 0 || parent >= parts.size()) {
+                throw new IllegalArgumentException("unknown parent " + parent);
+            }
+            parts.add(new PartSpec(partName, parent, jx, jy, StrictMath.toRadians(restDegrees), discRadius,
+                    java.util.Arrays.asList(shapes)));
+            return parts.size() - 1;
+        }
+
+        public ArticulatedModel build() {
+            return new ArticulatedModel(name, new ArrayList<>(parts));
+        }
+    }
+}

@@ -1,0 +1,54 @@
+package org.rigidparts.generate;
+
+import java.util.Random;
+
+/** Draws a {@link CaseSpec} on the smallest canvas that holds both poses with a margin. */
+public final class CaseGenerator {
+    static final int MARGIN = 24;
+    private static final int SCRATCH = 2400;
+
+    private CaseGenerator() {
+    }
+
+    public static GeneratedCase generate(CaseSpec spec) {
+        // Draw on a large scratch canvas with the root at its centre to find the extent.
+        HullRenderer scratch = new HullRenderer(SCRATCH, SCRATCH);
+        Pose s1 = shifted(spec.pose1, SCRATCH / 2.0, SCRATCH / 2.0);
+        Pose s2 = shifted(spec.pose2, SCRATCH / 2.0, SCRATCH / 2.0);
+        int[] box = union(bounds(scratch.paint(spec.model, s1)), bounds(scratch.paint(spec.model, s2)));
+        double dx = MARGIN - box[0] + SCRATCH / 2.0, dy = MARGIN - box[1] + SCRATCH / 2.0;
+        int width = box[2] - box[0] + 1 + 2 * MARGIN;
+        int height = box[3] - box[1] + 1 + 2 * MARGIN;
+        HullRenderer renderer = new HullRenderer(width, height);
+        Random rng = new Random(spec.seed);
+        RenderedPose p1 = renderer.render(spec.model, shifted(spec.pose1, dx, dy), spec.sampling, spec.specks, rng);
+        RenderedPose p2 = renderer.render(spec.model, shifted(spec.pose2, dx, dy), spec.sampling, spec.specks, rng);
+        return new GeneratedCase(spec, p1, p2);
+    }
+
+    private static Pose shifted(Pose p, double dx, double dy) {
+        return new Pose(p.rootX + dx, p.rootY + dy, p.rootDegrees, p.jointDegrees);
+    }
+
+    private static int[] bounds(int[] owner) {
+        int minX = Integer.MAX_VALUE, minY = Integer.MAX_VALUE, maxX = -1, maxY = -1;
+        for (int y = 0; y < SCRATCH; y++) {
+            for (int x = 0; x < SCRATCH; x++) {
+                if (owner[y * SCRATCH + x] != 0) {
+                    minX = Math.min(minX, x);
+                    maxX = Math.max(maxX, x);
+                    minY = Math.min(minY, y);
+                    maxY = Math.max(maxY, y);
+                }
+            }
+        }
+        if (maxX < 0 || minX == 0 || minY == 0 || maxX == SCRATCH - 1 || maxY == SCRATCH - 1) {
+            throw new IllegalStateException("model does not fit the scratch canvas");
+        }
+        return new int[] {minX, minY, maxX, maxY};
+    }
+
+    private static int[] union(int[] a, int[] b) {
+        return new int[] {Math.min(a[0], b[0]), Math.min(a[1], b[1]), Math.max(a[2], b[2]), Math.max(a[3], b[3])};
+    }
+}

@@ -1,0 +1,139 @@
+package org.rigidparts.imagej;
+
+import ij.ImagePlus;
+import java.io.File;
+import java.io.IOException;
+import java.util.ArrayList;
+import java.util.List;
+import org.rigidparts.core.InputException;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.eval.GroundTruth;
+import org.rigidparts.eval.TrueJoint;
+import org.rigidparts.generate.GeneratedCase;
+import org.rigidparts.generate.RenderedPose;
+import org.rigidparts.io.CsvTables;
+
+/**
+ * A test case on disk: {@code <name>.tif} (2-slice 8-bit hull),
+ * {@code <name>-truth.tif} (2-slice 16-bit true labels) and
+ * {@code <name>-truth.csv} (true joints in both slices).
+ */
+public final class CaseFiles {
+    private final String name;
+    private final int width;
+    private final int height;
+    private final PointSet pose1;
+    private final PointSet pose2;
+    private final GroundTruth truth;
+
+    private CaseFiles(String name, int width, int height, PointSet pose1, PointSet pose2, GroundTruth truth) {
+        this.name = name;
+        this.width = width;
+        this.height = height;
+        this.pose1 = pose1;
+        this.pose2 = pose2;
+        this.truth = truth;
+    }
+
+    public String name() {
+        return name;
+    }
+
+    public int width() {
+        return width;
+    }
+
+    public int height() {
+        return height;
+    }
+
+    public PointSet points(int pose) {
+        return pose == 1 ? pose1 : pose2;
+    }
+
+    public GroundTruth truth() {
+        return truth;
+    }
+
+    /** Whether {@code hull} has the truth files beside it. */
+    public static boolean hasTruth(File hull) {
+        return truthImage(hull).isFile() && truthJoints(hull).isFile();
+    }
+
+    public static File truthImage(File hull) {
+        return new File(hull.getParentFile(), stem(hull) + "-truth.tif");
+    }
+
+    public static File truthJoints(File hull) {
+        return new File(hull.getParentFile(), stem(hull) + "-truth.csv");
+    }
+
+    /** File name without its extension. */
+    public static String stem(File f) {
+        String n = f.getName();
+        int dot = n.lastIndexOf('.');
+        return dot > 0 ? n.substring(0, dot) : n;
+    }
+
+    /** Every case in a folder: the .tif files that have truth files beside them, sorted by name. */
+    public static List<File> casesIn(File dir) {
+        List<File> out = new ArrayList<>();
+        File[] files = dir.listFiles();
+        if (files == null) {
+            return out;
+        }
+        java.util.Arrays.sort(files);
+        for (File f : files) {
+            String n = f.getName();
+            if (n.endsWith(".tif") && !n.endsWith("-truth.tif") && !n.endsWith("-labels.tif") && hasTruth(f)) {
+                out.add(f);
+            }
+        }
+        return out;
+    }
+
+    public static CaseFiles read(File hull) {
+        if (!hasTruth(hull)) {
+            throw new InputException("No ground truth beside " + hull + ": expected " + truthImage(hull).getName()
+                    + " and " + truthJoints(hull).getName() + ".");
+        }
+        ImagePlus imp = StackFiles.open(hull);
+        PointSet[] poses = ImagePoints.fromStack(imp);
+        ImagePlus labels = StackFiles.open(truthImage(hull));
+        int[] t1 = StackFiles.labelsAt(labels, 1, poses[0]);
+        int[] t2 = StackFiles.labelsAt(labels, 2, poses[1]);
+        List<TrueJoint> joints = CsvTables.readTrueJoints(truthJoints(hull));
+        return new CaseFiles(stem(hull), imp.getWidth(), imp.getHeight(), poses[0], poses[1],
+                new GroundTruth(t1, t2, joints));
+    }
+
+    /** Writes the three files of a generated case into {@code dir}. */
+    public static void write(GeneratedCase c, File dir) throws IOException {
+        String name = c.spec().name();
+        RenderedPose r1 = c.pose(1), r2 = c.pose(2);
+        PointSet p1 = r1.points(), p2 = r2.points();
+        int[] t1 = new int[r1.size()], t2 = new int[r2.size()];
+        for (int i = 0; i < t1.length; i++) {
+            t1[i] = r1.truth(i);
+        }
+        for (int i = 0; i < t2.length; i++) {
+            t2[i] = r2.truth(i);
+        }
+        StackFiles.save(StackFiles.hullStack(name, c.width(), c.height(), p1, p2), new File(dir, name + ".tif"));
+        StackFiles.save(StackFiles.labelStack(name + "-truth", c.width(), c.height(), p1, p2, t1, t2),
+                new File(dir, name + "-truth.tif"));
+        CsvTables.writeTrueJoints(new File(dir, name + "-truth.csv"), trueJoints(c));
+    }
+
+    /** The joints of a generated case: each links a child part to its parent. */
+    public static List<TrueJoint> trueJoints(GeneratedCase c) {
+        double[][] j1 = c.pose(1).joints(), j2 = c.pose(2).joints();
+        List<TrueJoint> out = new ArrayList<>();
+        for (int k = 0; k < j1.length; k++) {
+            int child = (int) j1[k][3];
+            int parent = c.spec().model().parts().get(child - 1).parent() + 1;
+            out.add(new TrueJoint(parent, child, j1[k][0], j1[k][1], j2[k][0], j2[k][1], j1[k][2]));
+        }
+        return out;
+    }
+}

@@ -1,0 +1,126 @@
+package org.rigidparts.io;
+
+import java.io.BufferedReader;
+import java.io.BufferedWriter;
+import java.io.File;
+import java.io.IOException;
+import java.io.OutputStreamWriter;
+import java.io.Writer;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import org.rigidparts.core.InputException;
+import org.rigidparts.core.Joint;
+import org.rigidparts.core.Part;
+import org.rigidparts.core.Segmentation;
+import org.rigidparts.eval.TrueJoint;
+
+/** The CSV tables of parts and joints, written and read with a fixed dot decimal separator. */
+public final class CsvTables {
+    public static final String PARTS_HEADER = "part,points1,points2,rotation_deg,tx,ty,residual";
+    public static final String JOINTS_HEADER = "joint,part_a,part_b,x1,y1,x2,y2";
+    public static final String TRUE_JOINTS_HEADER = "joint,part_a,part_b,x1,y1,x2,y2,radius";
+
+    private CsvTables() {
+    }
+
+    public static void writeParts(File file, Segmentation s) throws IOException {
+        try (Writer w = open(file)) {
+            w.write(PARTS_HEADER + "\n");
+            for (Part p : s.parts()) {
+                w.write(String.format(Locale.ROOT, "%d,%d,%d,%.4f,%.4f,%.4f,%.4f%n", p.id(), p.pointsInPose1(),
+                        p.pointsInPose2(), p.transform().angleDegrees(), p.transform().tx(), p.transform().ty(),
+                        p.residual()));
+            }
+        }
+    }
+
+    public static void writeJoints(File file, List<Joint> joints) throws IOException {
+        try (Writer w = open(file)) {
+            w.write(JOINTS_HEADER + "\n");
+            for (Joint j : joints) {
+                w.write(String.format(Locale.ROOT, "%d,%d,%d,%.3f,%.3f,%.3f,%.3f%n", j.id(), j.partA(), j.partB(),
+                        j.x1(), j.y1(), j.x2(), j.y2()));
+            }
+        }
+    }
+
+    public static void writeTrueJoints(File file, List<TrueJoint> joints) throws IOException {
+        try (Writer w = open(file)) {
+            w.write(TRUE_JOINTS_HEADER + "\n");
+            int id = 1;
+            for (TrueJoint j : joints) {
+                w.write(String.format(Locale.ROOT, "%d,%d,%d,%.3f,%.3f,%.3f,%.3f,%.3f%n", id++, j.partA(),
+                        j.partB(), j.x(1), j.y(1), j.x(2), j.y(2), j.radius()));
+            }
+        }
+    }
+
+    /** Reads a joints table: the columns of {@link #JOINTS_HEADER}, found by name. */
+    public static List<Joint> readJoints(File file) {
+        List<Joint> out = new ArrayList<>();
+        for (double[] r : rows(file, new String[] {"joint", "part_a", "part_b", "x1", "y1", "x2", "y2"})) {
+            out.add(new Joint((int) r[0], (int) r[1], (int) r[2], r[3], r[4], r[5], r[6]));
+        }
+        return out;
+    }
+
+    /** Reads a ground-truth joints table with its radius column. */
+    public static List<TrueJoint> readTrueJoints(File file) {
+        List<TrueJoint> out = new ArrayList<>();
+        for (double[] r : rows(file, new String[] {"part_a", "part_b", "x1", "y1", "x2", "y2", "radius"})) {
+            out.add(new TrueJoint((int) r[0], (int) r[1], r[2], r[3], r[4], r[5], r[6]));
+        }
+        return out;
+    }
+
+    private static List<double[]> rows(File file, String[] columns) {
+        List<String> lines;
+        try {
+            lines = Files.readAllLines(file.toPath(), StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new InputException("Cannot read " + file + ".");
+        }
+        if (lines.isEmpty()) {
+            throw new InputException(file + " is empty; a header line is expected.");
+        }
+        List<String> header = Arrays.asList(lines.get(0).trim().split(","));
+        int[] col = new int[columns.length];
+        for (int c = 0; c < columns.length; c++) {
+            col[c] = header.indexOf(columns[c]);
+            if (col[c] < 0) {
+                throw new InputException(file + " has no column \"" + columns[c] + "\".");
+            }
+        }
+        List<double[]> out = new ArrayList<>();
+        for (int i = 1; i < lines.size(); i++) {
+            String line = lines.get(i).trim();
+            if (line.isEmpty()) {
+                continue;
+            }
+            String[] cells = line.split(",");
+            double[] r = new double[columns.length];
+            for (int c = 0; c < columns.length; c++) {
+                try {
+                    r[c] = Double.parseDouble(cells[col[c]]);
+                } catch (RuntimeException e) {
+                    throw new InputException(file + " line " + (i + 1) + ": \"" + columns[c] + "\" is not a number.");
+                }
+            }
+            out.add(r);
+        }
+        return out;
+    }
+
+    private static Writer open(File file) throws IOException {
+        File dir = file.getAbsoluteFile().getParentFile();
+        if (dir != null && !dir.isDirectory() && !dir.mkdirs()) {
+            throw new IOException("cannot create folder " + dir);
+        }
+        return new BufferedWriter(new OutputStreamWriter(Files.newOutputStream(file.toPath()),
+                StandardCharsets.UTF_8));
+    }
+}

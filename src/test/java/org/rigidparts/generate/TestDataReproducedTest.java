@@ -1,0 +1,59 @@
+package org.rigidparts.generate;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.File;
+import java.util.List;
+import java.util.stream.Stream;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.rigidparts.TestFiles;
+import org.rigidparts.eval.TrueJoint;
+import org.rigidparts.imagej.CaseFiles;
+
+/** The generator still draws exactly the committed test data (remake it with "generate" if this fails on purpose). */
+class TestDataReproducedTest {
+    static Stream<CaseSpec> specs() {
+        return Catalog.testData().stream();
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("specs")
+    void committedCaseMatchesTheGenerator(CaseSpec spec) {
+        GeneratedCase g = CaseGenerator.generate(spec);
+        File hull = new File(TestFiles.testData(), spec.name() + ".tif");
+        assertTrue(hull.isFile(), "missing " + hull);
+        CaseFiles c = CaseFiles.read(hull);
+        assertEquals(g.width(), c.width());
+        assertEquals(g.height(), c.height());
+        for (int pose = 1; pose <= 2; pose++) {
+            RenderedPose r = g.pose(pose);
+            // files list points in raster order; compare as sets of (x, y, label)
+            java.util.Set<Long> drawn = new java.util.HashSet<>();
+            for (int i = 0; i < r.size(); i++) {
+                drawn.add(key(r.x(i), r.y(i), r.truth(i)));
+            }
+            java.util.Set<Long> stored = new java.util.HashSet<>();
+            for (int i = 0; i < c.points(pose).size(); i++) {
+                stored.add(key((int) c.points(pose).x(i), (int) c.points(pose).y(i), c.truth().label(pose, i)));
+            }
+            assertEquals(drawn, stored, spec.name() + " pose " + pose);
+        }
+        List<TrueJoint> expected = CaseFiles.trueJoints(g);
+        List<TrueJoint> actual = c.truth().joints();
+        assertEquals(expected.size(), actual.size());
+        for (int k = 0; k < expected.size(); k++) {
+            for (int pose = 1; pose <= 2; pose++) {
+                assertEquals(expected.get(k).x(pose), actual.get(k).x(pose), 1e-3);
+                assertEquals(expected.get(k).y(pose), actual.get(k).y(pose), 1e-3);
+            }
+            assertEquals(expected.get(k).partA(), actual.get(k).partA());
+            assertEquals(expected.get(k).partB(), actual.get(k).partB());
+        }
+    }
+
+    private static long key(int x, int y, int label) {
+        return ((long) x << 40) | ((long) y << 20) | label;
+    }
+}
