@@ -1,0 +1,33 @@
+package org.rigidparts;
+
+import org.rigidparts.core.InputException;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.ProgressListener;
+import org.rigidparts.core.Segmentation;
+import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.linear.LinearPipeline;
+
+/**
+ * The library's entry point: segment a pose pair with a chosen method. Free
+ * of ImageJ types, so scripts and other programs can call it directly.
+ */
+public final class RigidParts {
+    private RigidParts() {
+    }
+
+    public static Segmentation segment(PointSet pose1, PointSet pose2, Method method, SegmentationOptions options,
+            ProgressListener progress) {
+        switch (method) {
+            case LINEAR:
+                return LinearPipeline.run(pose1, pose2, options, progress);
+            case FEATURE:
+                throw new InputException("The feature-based method is not built yet; use --method linear.");
+            default:
+                throw new IllegalArgumentException(method.toString());
+        }
+    }
+
+    public static Segmentation segment(PointSet pose1, PointSet pose2, Method method, SegmentationOptions options) {
+        return segment(pose1, pose2, method, options, ProgressListener.NONE);
+    }
+}

@@ -1,0 +1,89 @@
+package org.rigidparts.linear;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.rigidparts.core.Icp;
+import org.rigidparts.core.Joint;
+import org.rigidparts.core.Part;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.PreparedPair;
+import org.rigidparts.core.ProgressListener;
+import org.rigidparts.core.RigidTransform;
+import org.rigidparts.core.Segmentation;
+import org.rigidparts.core.SegmentationOptions;
+
+/**
+ * The linear approach of thesis chapter 3: subdivide both poses along their
+ * secondary axes until the associated sub clusters match (Algorithm 3.2),
+ * merge adjacent matching leaves into rigid parts (Algorithm 3.3), and place
+ * joints between neighbouring parts (3.4).
+ */
+public final class LinearPipeline {
+    public static final String NAME = "linear";
+
+    private LinearPipeline() {
+    }
+
+    public static Segmentation run(PointSet pose1, PointSet pose2, SegmentationOptions options) {
+        return run(pose1, pose2, options, ProgressListener.NONE);
+    }
+
+    public static Segmentation run(PointSet pose1, PointSet pose2, SegmentationOptions options,
+            ProgressListener progress) {
+        progress.progress("Removing noise", 0.0);
+        PreparedPair prepared = PreparedPair.prepare(pose1, pose2, options);
+        return run(prepared, options, progress);
+    }
+
+    public static Segmentation run(PreparedPair prepared, SegmentationOptions options, ProgressListener progress) {
+        double r = prepared.resolution();
+        PointSet o1 = prepared.object(1);
+        PointSet o2 = prepared.object(2);
+        Icp icp = new Icp(options.icpIterations(), Math.max(1.0, r), options.matchTrim());
+        ClusterMatcher matcher = new ClusterMatcher(o1, o2, icp, options.matchThreshold(r));
+
+        progress.progress("Building the cluster tree", 0.1);
+        ClusterTree tree = new ClusterTree(o1, o2, matcher, options.maxTreeDepth(), progress);
+        List<ClusterPair> leaves = tree.leaves(new ClusterPair(all(o1.size()), all(o2.size())));
+
+        progress.progress("Merging sub clusters", 0.7);
+        List<ClusterPair> merged = SubclusterMerger.merge(leaves, matcher);
+
+        int[] l1 = new int[o1.size()];
+        int[] l2 = new int[o2.size()];
+        List<Part> parts = new ArrayList<>();
+        for (ClusterPair c : merged) {
+            int id = parts.size() + 1;
+            for (int i : c.pose1) {
+                l1[i] = id;
+            }
+            for (int i : c.pose2) {
+                l2[i] = id;
+            }
+            if (c.registration == null) {
+                matcher.match(c);
+            }
+            parts.add(new Part(id, c.pose1.length, c.pose2.length, c.registration.transform(),
+                    c.registration.symmetricError()));
+        }
+
+        progress.progress("Estimating joints", 0.9);
+        JointEstimator joints = new JointEstimator(options.jointNeighbours(), options.adjacencyRadius(r));
+        RigidTransform[] motions = new RigidTransform[parts.size() + 1];
+        for (Part p : parts) {
+            motions[p.id()] = p.transform();
+        }
+        List<Joint> found = joints.estimate(o1, l1, o2, l2, parts.size(), motions);
+        progress.progress("Done", 1.0);
+        return new Segmentation(NAME, prepared.input(1), prepared.input(2),
+                prepared.inputLabels(1, l1), prepared.inputLabels(2, l2), parts, found, r);
+    }
+
+    private static int[] all(int n) {
+        int[] a = new int[n];
+        for (int i = 0; i < n; i++) {
+            a[i] = i;
+        }
+        return a;
+    }
+}
