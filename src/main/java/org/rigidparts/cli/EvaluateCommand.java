@@ -1,0 +1,118 @@
+package org.rigidparts.cli;
+
+import ij.ImagePlus;
+import java.io.File;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.List;
+import org.rigidparts.Method;
+import org.rigidparts.core.InputException;
+import org.rigidparts.core.Joint;
+import org.rigidparts.core.Resolution;
+import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.eval.Benchmark;
+import org.rigidparts.eval.Evaluator;
+import org.rigidparts.eval.Score;
+import org.rigidparts.imagej.CaseFiles;
+import org.rigidparts.imagej.StackFiles;
+import org.rigidparts.io.CsvTables;
+
+/** {@code evaluate}: point accuracy, adjusted Rand index, part counts and joint error against ground truth. */
+final class EvaluateCommand {
+    private final PrintStream out;
+    private final PrintStream err;
+
+    EvaluateCommand(PrintStream out, PrintStream err) {
+        this.out = out;
+        this.err = err;
+    }
+
+    int run(String[] argv) {
+        if (Main.wantsHelp(argv)) {
+            out.println(Main.USAGE);
+            return 0;
+        }
+        Args a = Args.parse(argv, 1, OptionFlags.with("method", "csv", "labels", "joints"),
+                Collections.singleton("markdown"));
+        if (a.positional.isEmpty()) {
+            throw new Args.UsageException("evaluate needs a case file or a folder of cases.");
+        }
+        List<Score> scores = new ArrayList<>();
+        String methodName;
+        int failures = 0;
+        if (a.options.containsKey("labels")) {
+            if (a.positional.size() != 1) {
+                throw new Args.UsageException("--labels scores one case at a time.");
+            }
+            methodName = "given";
+            scores.add(scoreGiven(new File(a.positional.get(0)), new File(a.get("labels", "")), a.get("joints", null)));
+        } else {
+            Method method = Method.parse(a.get("method", "linear"));
+            methodName = method.key();
+            SegmentationOptions options = OptionFlags.parse(a);
+            for (File f : expand(a.positional)) {
+                try {
+                    CaseFiles c = CaseFiles.read(f);
+                    scores.add(Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), method, options));
+                } catch (InputException e) {
+                    err.println("rigid-parts: " + f + ": " + e.getMessage());
+                    failures++;
+                }
+            }
+        }
+        out.print(a.has("markdown") ? Benchmark.markdown(methodName, scores) : Benchmark.table(methodName, scores));
+        if (a.options.containsKey("csv")) {
+            try {
+                Benchmark.writeCsv(new File(a.get("csv", "")), methodName, scores);
+            } catch (IOException e) {
+                err.println("rigid-parts: cannot write " + a.get("csv", "") + ": " + e.getMessage());
+                return 1;
+            }
+        }
+        return failures == 0 ? 0 : 1;
+    }
+
+    private static List<File> expand(List<String> paths) {
+        List<File> files = new ArrayList<>();
+        for (String p : paths) {
+            File f = new File(p);
+            if (f.isDirectory()) {
+                List<File> cases = CaseFiles.casesIn(f);
+                if (cases.isEmpty()) {
+                    throw new InputException("No cases with ground truth in " + f + ".");
+                }
+                files.addAll(cases);
+            } else {
+                files.add(f);
+            }
+        }
+        return files;
+    }
+
+    private static Score scoreGiven(File hull, File labelsFile, String jointsPath) {
+        CaseFiles c = CaseFiles.read(hull);
+        ImagePlus labels = StackFiles.open(labelsFile);
+        if (labels.getWidth() != c.width() || labels.getHeight() != c.height()) {
+            throw new InputException("The label stack " + labelsFile + " is not the size of " + hull + ".");
+        }
+        int[] l1 = StackFiles.labelsAt(labels, 1, c.points(1));
+        int[] l2 = StackFiles.labelsAt(labels, 2, c.points(2));
+        File joints = jointsPath != null ? new File(jointsPath) : defaultJoints(labelsFile);
+        List<Joint> js = joints != null && joints.isFile() ? CsvTables.readJoints(joints) : Collections.<Joint>emptyList();
+        double r = Math.max(Resolution.medianNearestNeighbourDistance(c.points(1)),
+                Resolution.medianNearestNeighbourDistance(c.points(2)));
+        return Evaluator.evaluate(c.name(), c.points(1), c.points(2), l1, l2, js, c.truth(), r);
+    }
+
+    /** {@code X-labels.tif} has its joints in {@code X-joints.csv}. */
+    private static File defaultJoints(File labels) {
+        String n = labels.getName();
+        if (!n.endsWith("-labels.tif")) {
+            return null;
+        }
+        return new File(labels.getParentFile(), n.substring(0, n.length() - "-labels.tif".length()) + "-joints.csv");
+    }
+}

@@ -1,0 +1,45 @@
+package org.rigidparts.cli;
+
+import java.io.File;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.HashSet;
+import org.rigidparts.generate.CaseGenerator;
+import org.rigidparts.generate.CaseSpec;
+import org.rigidparts.generate.Catalog;
+import org.rigidparts.generate.GeneratedCase;
+import org.rigidparts.imagej.CaseFiles;
+
+/** {@code generate}: draws every case of the {@link Catalog} with its ground truth. */
+final class GenerateCommand {
+    private final PrintStream out;
+    private final PrintStream err;
+
+    GenerateCommand(PrintStream out, PrintStream err) {
+        this.out = out;
+        this.err = err;
+    }
+
+    int run(String[] argv) {
+        if (Main.wantsHelp(argv)) {
+            out.println(Main.USAGE);
+            return 0;
+        }
+        Args a = Args.parse(argv, 1, new HashSet<>(Arrays.asList("out")), Collections.<String>emptySet());
+        File dir = new File(a.get("out", "test-data"));
+        for (CaseSpec spec : Catalog.testData()) {
+            GeneratedCase c = CaseGenerator.generate(spec);
+            try {
+                CaseFiles.write(c, dir);
+            } catch (IOException e) {
+                err.println("rigid-parts: cannot write " + spec.name() + " into " + dir + ": " + e.getMessage());
+                return 1;
+            }
+            out.printf("%s: %d x %d, %d + %d points%n", new File(dir, spec.name() + ".tif"), c.width(), c.height(),
+                    c.pose(1).size(), c.pose(2).size());
+        }
+        return 0;
+    }
+}

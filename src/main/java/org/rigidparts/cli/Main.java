@@ -1,0 +1,73 @@
+package org.rigidparts.cli;
+
+import java.io.PrintStream;
+import org.rigidparts.core.InputException;
+
+/** The runnable jar: {@code java -jar rigid-parts-cli.jar COMMAND ...}. */
+public final class Main {
+    static final String USAGE = String.join("\n",
+            "Rigid Parts: the rigid parts and joints of an articulated object seen in two poses.",
+            "",
+            "Usage: java -jar rigid-parts-cli.jar COMMAND [OPTIONS] [FILE...]",
+            "",
+            "Commands:",
+            "  segment   segment two-slice stacks of black hull points on white",
+            "            [--method linear|feature] [--out DIR] [--verbose] [PARAMETERS] [FILE...]",
+            "            With no FILE it runs on the bundled sample puppet pair. Per input it writes",
+            "            <stem>-labels.tif, <stem>-parts.csv, <stem>-joints.csv and <stem>-overlay.png",
+            "            into DIR (default: rigid-parts-out).",
+            "  evaluate  score segmentations against ground truth (<name>-truth.tif and -truth.csv)",
+            "            [--method linear|feature] [--csv FILE] [--markdown] [PARAMETERS] CASE_OR_FOLDER...",
+            "                runs the method on each case and scores it;",
+            "            --labels LABELS.tif [--joints JOINTS.csv] CASE.tif",
+            "                scores an existing label stack.",
+            "  generate  remake the test data with ground truth  [--out DIR] (default: test-data)",
+            "",
+            OptionFlags.HELP,
+            "",
+            "Exit status: 0 on success, 1 when an input could not be processed, 2 on wrong usage.");
+
+    private Main() {
+    }
+
+    public static void main(String[] args) {
+        System.exit(run(args, System.out, System.err));
+    }
+
+    /** Runs a command; returns the exit status. Never lets a stack trace reach the user. */
+    public static int run(String[] args, PrintStream out, PrintStream err) {
+        System.setProperty("java.awt.headless", "true");
+        if (args.length == 0 || args[0].equals("--help") || args[0].equals("-h") || args[0].equals("help")) {
+            out.println(USAGE);
+            return args.length == 0 ? 2 : 0;
+        }
+        try {
+            switch (args[0]) {
+                case "segment":
+                    return new SegmentCommand(out, err).run(args);
+                case "evaluate":
+                    return new EvaluateCommand(out, err).run(args);
+                case "generate":
+                    return new GenerateCommand(out, err).run(args);
+                default:
+                    err.println("rigid-parts: unknown command \"" + args[0] + "\"; see --help.");
+                    return 2;
+            }
+        } catch (Args.UsageException e) {
+            err.println("rigid-parts: " + e.getMessage() + " See --help.");
+            return 2;
+        } catch (InputException e) {
+            err.println("rigid-parts: " + e.getMessage());
+            return 1;
+        }
+    }
+
+    static boolean wantsHelp(String[] args) {
+        for (String a : args) {
+            if (a.equals("--help") || a.equals("-h")) {
+                return true;
+            }
+        }
+        return false;
+    }
+}

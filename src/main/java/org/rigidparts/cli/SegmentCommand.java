@@ -1,0 +1,119 @@
+package org.rigidparts.cli;
+
+import ij.ImagePlus;
+import ij.io.Opener;
+import java.io.File;
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.PrintStream;
+import java.util.Arrays;
+import java.util.HashSet;
+import java.util.Locale;
+import org.rigidparts.Method;
+import org.rigidparts.RigidParts;
+import org.rigidparts.core.InputException;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.Segmentation;
+import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.imagej.ImagePoints;
+import org.rigidparts.imagej.StackFiles;
+import org.rigidparts.io.CsvTables;
+import org.rigidparts.render.OverlayPicture;
+
+/** {@code segment}: label stacks, CSV tables and overlay pictures for each input stack. */
+final class SegmentCommand {
+    /** The bundled sample pair, a copy of one test-data case. */
+    static final String SAMPLE_NAME = "puppet-arms-traced";
+    static final String SAMPLE_RESOURCE = "/org/rigidparts/sample/" + SAMPLE_NAME + ".tif";
+
+    private final PrintStream out;
+    private final PrintStream err;
+
+    SegmentCommand(PrintStream out, PrintStream err) {
+        this.out = out;
+        this.err = err;
+    }
+
+    int run(String[] argv) {
+        if (Main.wantsHelp(argv)) {
+            out.println(Main.USAGE);
+            return 0;
+        }
+        Args a = Args.parse(argv, 1, OptionFlags.with("method", "out"), new HashSet<>(Arrays.asList("verbose")));
+        Method method = Method.parse(a.get("method", "linear"));
+        SegmentationOptions options = OptionFlags.parse(a);
+        File outDir = new File(a.get("out", "rigid-parts-out"));
+        boolean verbose = a.has("verbose");
+        int failures = 0;
+        if (a.positional.isEmpty()) {
+            failures += segmentOne("sample " + SAMPLE_NAME + ".tif", SAMPLE_NAME, openSample(), method, options,
+                    outDir, verbose) ? 0 : 1;
+        }
+        for (String path : a.positional) {
+            File f = new File(path);
+            ImagePlus imp;
+            try {
+                imp = StackFiles.open(f);
+            } catch (InputException e) {
+                err.println("rigid-parts: " + e.getMessage());
+                failures++;
+                continue;
+            }
+            failures += segmentOne(path, stem(f), imp, method, options, outDir, verbose) ? 0 : 1;
+        }
+        return failures == 0 ? 0 : 1;
+    }
+
+    private boolean segmentOne(String label, String stem, ImagePlus imp, Method method, SegmentationOptions options,
+            File outDir, boolean verbose) {
+        try {
+            long t0 = System.nanoTime();
+            PointSet[] poses = ImagePoints.fromStack(imp);
+            Segmentation s = RigidParts.segment(poses[0], poses[1], method, options);
+            long ms = (System.nanoTime() - t0) / 1_000_000;
+            if (verbose) {
+                out.println("  " + options.describe(s.resolution()));
+            }
+            write(s, stem, imp.getWidth(), imp.getHeight(), outDir);
+            out.printf(Locale.ROOT, "%s: %d parts, %d joints, %d ms -> %s%n", label, s.parts().size(),
+                    s.joints().size(), ms, new File(outDir, stem + "-*"));
+            return true;
+        } catch (InputException e) {
+            err.println("rigid-parts: " + label + ": " + e.getMessage());
+        } catch (OutOfMemoryError e) {
+            err.println("rigid-parts: " + label + ": too large for memory; give Java more with -Xmx.");
+        } catch (IOException e) {
+            err.println("rigid-parts: " + label + ": cannot write the results: " + e.getMessage() + ".");
+        }
+        return false;
+    }
+
+    static void write(Segmentation s, String stem, int width, int height, File outDir) throws IOException {
+        StackFiles.save(StackFiles.labelStack(stem + "-labels", width, height, s),
+                new File(outDir, stem + "-labels.tif"));
+        CsvTables.writeParts(new File(outDir, stem + "-parts.csv"), s);
+        CsvTables.writeJoints(new File(outDir, stem + "-joints.csv"), s.joints());
+        OverlayPicture.write(s, width, height, new File(outDir, stem + "-overlay.png"));
+    }
+
+    static ImagePlus openSample() {
+        try (InputStream in = SegmentCommand.class.getResourceAsStream(SAMPLE_RESOURCE)) {
+            if (in == null) {
+                throw new InputException("The bundled sample is missing from this build.");
+            }
+            ImagePlus imp = new Opener().openTiff(in, SAMPLE_NAME + ".tif");
+            if (imp == null) {
+                throw new InputException("The bundled sample cannot be read.");
+            }
+            return imp;
+        } catch (IOException e) {
+            throw new InputException("The bundled sample cannot be read.");
+        }
+    }
+
+    static String stem(File f) {
+        String n = f.getName();
+        int dot = n.lastIndexOf('.');
+        return dot > 0 ? n.substring(0, dot) : n;
+    }
+}

@@ -1,0 +1,65 @@
+package org.rigidparts.eval;
+
+/** How well a segmentation agrees with the ground truth of one case. */
+public final class Score {
+    private final String name;
+    private final double accuracy;
+    private final double adjustedRand;
+    private final int predictedParts;
+    private final int trueParts;
+    private final double jointError;
+    private final int scoredPoints;
+    private final int excludedPoints;
+
+    Score(String name, double accuracy, double adjustedRand, int predictedParts, int trueParts, double jointError,
+            int scoredPoints, int excludedPoints) {
+        this.name = name;
+        this.accuracy = accuracy;
+        this.adjustedRand = adjustedRand;
+        this.predictedParts = predictedParts;
+        this.trueParts = trueParts;
+        this.jointError = jointError;
+        this.scoredPoints = scoredPoints;
+        this.excludedPoints = excludedPoints;
+    }
+
+    public String name() {
+        return name;
+    }
+
+    /** Share of scored points whose part is right after the best one-to-one matching of parts. */
+    public double accuracy() {
+        return accuracy;
+    }
+
+    public double adjustedRand() {
+        return adjustedRand;
+    }
+
+    public int predictedParts() {
+        return predictedParts;
+    }
+
+    public int trueParts() {
+        return trueParts;
+    }
+
+    /** Median distance, px, from each true joint to the nearest predicted joint; NaN without predictions. */
+    public double jointError() {
+        return jointError;
+    }
+
+    public int scoredPoints() {
+        return scoredPoints;
+    }
+
+    /** Points left out because they lie in the band around a true joint. */
+    public int excludedPoints() {
+        return excludedPoints;
+    }
+
+    /** Right part count and at least the given accuracy. */
+    public boolean isCorrect(double minAccuracy) {
+        return predictedParts == trueParts && accuracy >= minAccuracy;
+    }
+}

@@ -1,0 +1,130 @@
+package org.rigidparts.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import ij.ImagePlus;
+import ij.ImageStack;
+import ij.process.ByteProcessor;
+import java.io.ByteArrayOutputStream;
+import java.io.File;
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.rigidparts.TestFiles;
+import org.rigidparts.imagej.StackFiles;
+
+class MainTest {
+    @TempDir
+    Path tmp;
+
+    private final ByteArrayOutputStream out = new ByteArrayOutputStream();
+    private final ByteArrayOutputStream err = new ByteArrayOutputStream();
+
+    private int run(String... args) {
+        return Main.run(args, new PrintStream(out, true), new PrintStream(err, true));
+    }
+
+    private String err() {
+        return new String(err.toByteArray(), StandardCharsets.UTF_8);
+    }
+
+    private String out() {
+        return new String(out.toByteArray(), StandardCharsets.UTF_8);
+    }
+
+    @Test
+    void segmentWithoutFilesRunsTheBundledSample() throws IOException {
+        File dir = tmp.toFile();
+        assertEquals(0, run("segment", "--out", dir.getPath()));
+        String stem = SegmentCommand.SAMPLE_NAME;
+        for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png"}) {
+            assertTrue(new File(dir, stem + suffix).isFile(), "missing " + stem + suffix);
+        }
+        assertTrue(out().matches("(?s)sample puppet-arms-traced\\.tif: \\d+ parts, \\d+ joints, \\d+ ms.*"), out());
+        List<String> joints = Files.readAllLines(new File(dir, stem + "-joints.csv").toPath());
+        assertTrue(joints.get(0).startsWith("joint,part_a,part_b,x1,y1,x2,y2"));
+        ImagePlus labels = StackFiles.open(new File(dir, stem + "-labels.tif"));
+        assertEquals(2, labels.getStackSize());
+        assertEquals(16, labels.getBitDepth());
+    }
+
+    @Test
+    void evaluateScoresACaseAndWritesCsv() throws IOException {
+        File csv = new File(tmp.toFile(), "scores.csv");
+        assertEquals(0, run("evaluate", "--csv", csv.getPath(), new File(TestFiles.testData(), "chain2-dense.tif").getPath()));
+        assertTrue(out().contains("chain2-dense"), out());
+        List<String> lines = Files.readAllLines(csv.toPath());
+        assertEquals(2, lines.size());
+        assertTrue(lines.get(1).startsWith("chain2-dense,linear,1.0000,1.0000,2,2,"), lines.get(1));
+    }
+
+    @Test
+    void evaluateScoresAGivenLabelStack() {
+        File dir = tmp.toFile();
+        File input = new File(TestFiles.testData(), "chain3-traced.tif");
+        assertEquals(0, run("segment", "--out", dir.getPath(), input.getPath()));
+        out.reset();
+        assertEquals(0, run("evaluate", "--labels", new File(dir, "chain3-traced-labels.tif").getPath(),
+                input.getPath()));
+        assertTrue(out().contains("chain3-traced"), out());
+        assertTrue(out().contains("given"), out());
+    }
+
+    @Test
+    void badInputsGiveOneClearLineAndNonZeroExit() throws IOException {
+        File dir = tmp.toFile();
+        assertEquals(1, run("segment", "--out", dir.getPath(), "no/such/file.tif"));
+        assertEquals("rigid-parts: File not found: no" + File.separator + "such" + File.separator + "file.tif.\n",
+                err().replace("\r", ""));
+
+        err.reset();
+        File one = new File(dir, "one.tif");
+        ByteProcessor bp = new ByteProcessor(20, 20);
+        bp.setValue(255);
+        bp.fill();
+        bp.set(3, 3, 0);
+        StackFiles.save(new ImagePlus("one", bp), one);
+        assertEquals(1, run("segment", "--out", dir.getPath(), one.getPath()));
+        assertTrue(err().contains("The image has 1 slice; exactly 2 (one per pose) are needed."), err());
+
+        err.reset();
+        ImageStack s = new ImageStack(20, 20);
+        s.addSlice(bp.duplicate());
+        s.addSlice(bp.duplicate());
+        File few = new File(dir, "few.tif");
+        StackFiles.save(new ImagePlus("few", s), few);
+        assertEquals(1, run("segment", "--out", dir.getPath(), few.getPath()));
+        assertTrue(err().contains("Pose 1 has 1 point; at least 10 are needed."), err());
+
+        err.reset();
+        File notImage = new File(dir, "notes.tif");
+        Files.write(notImage.toPath(), "hello".getBytes(StandardCharsets.UTF_8));
+        assertEquals(1, run("segment", "--out", dir.getPath(), notImage.getPath()));
+        assertTrue(err().contains("Cannot read"), err());
+        assertFalse(err().contains("Exception"), err());
+    }
+
+    @Test
+    void featureMethodSaysItIsNotBuiltYet() {
+        assertEquals(1, run("segment", "--method", "feature", "--out", tmp.toFile().getPath()));
+        assertTrue(err().contains("The feature-based method is not built yet"), err());
+    }
+
+    @Test
+    void usageErrorsExitWithTwo() {
+        assertEquals(2, run("segment", "--bogus"));
+        assertTrue(err().contains("Unknown option --bogus."), err());
+        assertEquals(2, run("frobnicate"));
+        assertEquals(0, run("--help"));
+        assertTrue(out().contains("segment"));
+        assertEquals(2, run("segment", "--match-trim", "0.9"));
+        assertTrue(err().contains("Match trim must be in [0, 0.5): 0.9."), err());
+    }
+}
