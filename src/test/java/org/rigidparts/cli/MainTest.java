@@ -111,6 +111,37 @@ class MainTest {
         assertFalse(err().contains("Exception"), err());
     }
 
+    /** A TIFF header that claims two 60000 x 60000 slices, with no pixels behind it. */
+    private static byte[] hugeTiffHeader() {
+        java.nio.ByteBuffer b = java.nio.ByteBuffer.allocate(512).order(java.nio.ByteOrder.LITTLE_ENDIAN);
+        byte[] desc = "ImageJ=1.54p\nimages=2\nslices=2\n\0".getBytes(StandardCharsets.US_ASCII);
+        b.put((byte) 'I').put((byte) 'I').putShort((short) 42).putInt(8);
+        short entries = 9;
+        b.putShort(entries);
+        int descOffset = 8 + 2 + entries * 12 + 4;
+        int[][] tags = {{256, 4, 1, 60000}, {257, 4, 1, 60000}, {258, 3, 1, 8}, {259, 3, 1, 1}, {262, 3, 1, 1},
+            {270, 2, desc.length, descOffset}, {273, 4, 1, 400}, {277, 3, 1, 1}, {279, 4, 1, 60000 * 60000}};
+        for (int[] t : tags) {
+            b.putShort((short) t[0]).putShort((short) t[1]).putInt(t[2]);
+            if (t[1] == 3) {
+                b.putShort((short) t[3]).putShort((short) 0);
+            } else {
+                b.putInt(t[3]);
+            }
+        }
+        b.putInt(0);
+        b.put(desc);
+        return java.util.Arrays.copyOf(b.array(), 512);
+    }
+
+    @Test
+    void aStackTooLargeForMemoryIsRefusedBeforeReading() throws IOException {
+        File huge = new File(tmp.toFile(), "huge.tif");
+        Files.write(huge.toPath(), hugeTiffHeader());
+        assertEquals(1, run("segment", "--out", tmp.toFile().getPath(), huge.getPath()));
+        assertTrue(err().contains("is too large for memory: 60000 x 60000 x 2 pixels need about"), err());
+    }
+
     @Test
     void featureMethodSaysItIsNotBuiltYet() {
         assertEquals(1, run("segment", "--method", "feature", "--out", tmp.toFile().getPath()));
