@@ -1,6 +1,6 @@
 package org.rigidparts;
 
-import org.rigidparts.core.InputException;
+import org.rigidparts.feature.FeaturePipeline;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.Segmentation;
@@ -21,7 +21,7 @@ public final class RigidParts {
             case LINEAR:
                 return LinearPipeline.run(pose1, pose2, options, progress);
             case FEATURE:
-                throw new InputException("The feature-based method is not built yet; use --method linear.");
+                return FeaturePipeline.run(pose1, pose2, options, progress);
             default:
                 throw new IllegalArgumentException(method.toString());
         }

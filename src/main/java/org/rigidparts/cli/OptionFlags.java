@@ -10,7 +10,10 @@ import org.rigidparts.core.SegmentationOptions;
 final class OptionFlags {
     static final Set<String> NAMES = new HashSet<>(Arrays.asList("seed", "grow-radius", "noise-keep",
             "min-points", "match-threshold", "match-noise-factor", "match-trim", "icp-iterations", "max-depth",
-            "joint-neighbours", "adjacency-radius"));
+            "joint-neighbours", "adjacency-radius", "normal-neighbours", "normal-radius", "feature-neighbours",
+            "feature-radius", "layout", "bins", "distance", "unique", "orient-normals", "ransac-overlap",
+            "ransac-confidence", "ransac-iterations", "joint-overlap", "min-weight", "rotation", "min-part",
+            "largest-only", "erode", "thesis"));
 
     static final String HELP = String.join("\n",
             "Parameters (see docs/parameters.md; distances in px, 'auto' derives them from the resolution):",
@@ -24,7 +27,29 @@ final class OptionFlags {
             "  --icp-iterations N       ICP rounds per registration (default 50)",
             "  --max-depth N            deepest cluster-tree level (default 10)",
             "  --joint-neighbours N     closest point pairs averaged into a joint (default 4)",
-            "  --adjacency-radius D|auto parts closer than D are neighbours (auto: the grow radius)");
+            "  --adjacency-radius D|auto parts closer than D are neighbours (auto: the grow radius)",
+            "Feature-based method (r = resolution, g = radius of gyration of the object):",
+            "  --normal-radius D|auto   normal neighbourhood radius (auto: max(1.6 r, 0.06 g))",
+            "  --normal-neighbours N|all most neighbours for a normal (thesis NN; default all in the radius)",
+            "  --feature-radius D|auto  FPFH neighbourhood radius (auto: max(3 r, 0.13 g))",
+            "  --feature-neighbours N|all most neighbours for a histogram (thesis FN; default all in the radius)",
+            "  --layout joint|separate  histogram layout (default joint: 5 x 5 bins of phi and theta)",
+            "  --bins Q                 intervals per feature (default 11 separate, 5 joint)",
+            "  --distance L2|chi2|KL    histogram distance for matching (default L2)",
+            "  --unique true|false      match only the unique histograms, mean +- sigma (default false)",
+            "  --orient-normals true|false  flip normals globally by propagation (default false)",
+            "  --ransac-overlap D|auto  closest-point distance for RANSAC overlap (auto: 0.5 r + 1)",
+            "  --ransac-confidence P    probability of one all-inlier sample (default 0.99)",
+            "  --ransac-iterations N    most RANSAC iterations (default 5000)",
+            "  --joint-overlap D|auto   closest-point distance for joint rotation (auto: 0.5 r + 1)",
+            "  --min-weight W           minimum joint weight of a point (default 0.3)",
+            "  --rotation overlap|full|greedy  linked-part search: largest overlap over pivots and angles",
+            "                           (default), or the thesis's weighted error over the full circle or greedy",
+            "  --min-part F             smallest part, as a share of a pose's points (default 0.02)",
+            "  --largest-only true|false  keep only the largest overlapping cluster, as the thesis (default false)",
+            "  --erode true|false       leave a new part's points next to the rest of its cluster unassigned",
+            "                           (default true)",
+            "  --thesis true            the thesis's own choices: largest cluster, no erosion, greedy rotation");
 
     private OptionFlags() {
     }
@@ -38,6 +63,9 @@ final class OptionFlags {
     static SegmentationOptions parse(Args a) {
         SegmentationOptions.Builder b = SegmentationOptions.builder();
         try {
+            if (a.options.containsKey("thesis") && bool(a, "thesis")) {
+                b = b.build().thesisFeatureChoices();
+            }
             b.seed(a.getLong("seed", 1L));
             if (a.options.containsKey("grow-radius")) {
                 b.growRadius(autoOr(a, "grow-radius"));
@@ -69,10 +97,80 @@ final class OptionFlags {
             if (a.options.containsKey("adjacency-radius")) {
                 b.adjacencyRadius(autoOr(a, "adjacency-radius"));
             }
+            if (a.options.containsKey("normal-neighbours")) {
+                b.normalNeighbours(countOrAll(a, "normal-neighbours"));
+            }
+            if (a.options.containsKey("normal-radius")) {
+                b.normalRadius(autoOr(a, "normal-radius"));
+            }
+            if (a.options.containsKey("feature-neighbours")) {
+                b.featureNeighbours(countOrAll(a, "feature-neighbours"));
+            }
+            if (a.options.containsKey("feature-radius")) {
+                b.featureRadius(autoOr(a, "feature-radius"));
+            }
+            if (a.options.containsKey("layout")) {
+                b.histogramLayout(a.get("layout", ""));
+            }
+            if (a.options.containsKey("bins")) {
+                b.histogramBins((int) a.getLong("bins", 0));
+            }
+            if (a.options.containsKey("distance")) {
+                b.histogramDistance(a.get("distance", ""));
+            }
+            if (a.options.containsKey("unique")) {
+                b.uniqueHistograms(bool(a, "unique"));
+            }
+            if (a.options.containsKey("orient-normals")) {
+                b.orientNormals(bool(a, "orient-normals"));
+            }
+            if (a.options.containsKey("ransac-overlap")) {
+                b.ransacOverlap(autoOr(a, "ransac-overlap"));
+            }
+            if (a.options.containsKey("ransac-confidence")) {
+                b.ransacConfidence(number(a, "ransac-confidence"));
+            }
+            if (a.options.containsKey("ransac-iterations")) {
+                b.ransacMaxIterations((int) a.getLong("ransac-iterations", 5000));
+            }
+            if (a.options.containsKey("joint-overlap")) {
+                b.jointOverlap(autoOr(a, "joint-overlap"));
+            }
+            if (a.options.containsKey("min-weight")) {
+                b.minJointWeight(number(a, "min-weight"));
+            }
+            if (a.options.containsKey("rotation")) {
+                b.jointSearch(a.get("rotation", ""));
+            }
+            if (a.options.containsKey("min-part")) {
+                b.minPartFraction(number(a, "min-part"));
+            }
+            if (a.options.containsKey("largest-only")) {
+                b.largestOverlapOnly(bool(a, "largest-only"));
+            }
+            if (a.options.containsKey("erode")) {
+                b.erodeOverlaps(bool(a, "erode"));
+            }
         } catch (IllegalArgumentException e) {
             throw new Args.UsageException(capitalize(e.getMessage()) + ".");
         }
         return b.build();
+    }
+
+    private static int countOrAll(Args a, String key) {
+        String v = a.get(key, "all");
+        return v.equalsIgnoreCase("all") ? Integer.MAX_VALUE : (int) a.getLong(key, 0);
+    }
+
+    private static boolean bool(Args a, String key) {
+        String v = a.get(key, "");
+        if (v.equalsIgnoreCase("true") || v.equalsIgnoreCase("yes")) {
+            return true;
+        }
+        if (v.equalsIgnoreCase("false") || v.equalsIgnoreCase("no")) {
+            return false;
+        }
+        throw new Args.UsageException("--" + key + " must be true or false, not \"" + v + "\".");
     }
 
     private static double autoOr(Args a, String key) {

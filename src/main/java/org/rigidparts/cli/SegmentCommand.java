@@ -18,6 +18,10 @@ import org.rigidparts.core.SegmentationOptions;
 import org.rigidparts.imagej.ImagePoints;
 import org.rigidparts.imagej.StackFiles;
 import org.rigidparts.io.CsvTables;
+import org.rigidparts.core.ProgressListener;
+import org.rigidparts.feature.FeaturePipeline;
+import org.rigidparts.feature.FeatureResult;
+import org.rigidparts.render.DebugPictures;
 import org.rigidparts.render.OverlayPicture;
 
 /** {@code segment}: label stacks, CSV tables and overlay pictures for each input stack. */
@@ -39,15 +43,16 @@ final class SegmentCommand {
             out.println(Main.USAGE);
             return 0;
         }
-        Args a = Args.parse(argv, 1, OptionFlags.with("method", "out"), new HashSet<>(Arrays.asList("verbose")));
+        Args a = Args.parse(argv, 1, OptionFlags.with("method", "out"), new HashSet<>(Arrays.asList("verbose", "debug")));
         Method method = Method.parse(a.get("method", "linear"));
         SegmentationOptions options = OptionFlags.parse(a);
         File outDir = new File(a.get("out", "rigid-parts-out"));
         boolean verbose = a.has("verbose");
+        boolean debug = a.has("debug");
         int failures = 0;
         if (a.positional.isEmpty()) {
             failures += segmentOne("sample " + SAMPLE_NAME + ".tif", SAMPLE_NAME, openSample(), method, options,
-                    outDir, verbose) ? 0 : 1;
+                    outDir, verbose, debug) ? 0 : 1;
         }
         for (String path : a.positional) {
             File f = new File(path);
@@ -59,22 +64,36 @@ final class SegmentCommand {
                 failures++;
                 continue;
             }
-            failures += segmentOne(path, stem(f), imp, method, options, outDir, verbose) ? 0 : 1;
+            failures += segmentOne(path, stem(f), imp, method, options, outDir, verbose, debug) ? 0 : 1;
         }
         return failures == 0 ? 0 : 1;
     }
 
     private boolean segmentOne(String label, String stem, ImagePlus imp, Method method, SegmentationOptions options,
-            File outDir, boolean verbose) {
+            File outDir, boolean verbose, boolean debug) {
         try {
             long t0 = System.nanoTime();
             PointSet[] poses = ImagePoints.fromStack(imp);
-            Segmentation s = RigidParts.segment(poses[0], poses[1], method, options);
+            Segmentation s;
+            FeatureResult fr = null;
+            if (method == Method.FEATURE) {
+                fr = FeaturePipeline.analyse(poses[0], poses[1], options, ProgressListener.NONE);
+                s = fr.segmentation();
+            } else {
+                s = RigidParts.segment(poses[0], poses[1], method, options);
+            }
             long ms = (System.nanoTime() - t0) / 1_000_000;
             if (verbose) {
-                out.println("  " + options.describe(s.resolution()));
+                out.println("  " + options.describe(s.resolution(), s.scale()));
+                for (java.util.Map.Entry<String, Double> e : s.stageMillis().entrySet()) {
+                    out.printf(Locale.ROOT, "  %-18s %8.1f ms%n", e.getKey(), e.getValue());
+                }
             }
             write(s, stem, imp.getWidth(), imp.getHeight(), outDir);
+            if (debug && fr != null) {
+                DebugPictures.write(fr, imp.getWidth(), imp.getHeight(), new File(outDir, stem + "-matches.png"),
+                        new File(outDir, stem + "-aligned.png"));
+            }
             out.printf(Locale.ROOT, "%s: %d parts, %d joints, %d ms -> %s%n", label, s.parts().size(),
                     s.joints().size(), ms, new File(outDir, stem + "-*"));
             return true;

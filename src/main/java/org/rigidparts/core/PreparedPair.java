@@ -73,6 +73,25 @@ public final class PreparedPair {
         return resolution;
     }
 
+    /**
+     * The object's size: the larger radius of gyration (RMS distance from the
+     * centroid) of the two poses, px. Rotation invariant, and nearly
+     * independent of the sampling.
+     */
+    public double scale() {
+        return Math.max(gyration(object1), gyration(object2));
+    }
+
+    static double gyration(PointSet p) {
+        Moments m = Moments.of(p);
+        double s = 0;
+        for (int i = 0; i < p.size(); i++) {
+            double dx = p.x(i) - m.centroidX(), dy = p.y(i) - m.centroidY();
+            s += dx * dx + dy * dy;
+        }
+        return p.size() == 0 ? 0 : Math.sqrt(s / p.size());
+    }
+
     /** Spreads labels given per object point to labels per input point (noise = 0). */
     public int[] inputLabels(int pose, int[] objectLabels) {
         int[] kept = pose == 1 ? kept1 : kept2;

@@ -40,6 +40,37 @@ public final class Procrustes {
         return new RigidTransform(angle, cbx - (c * cax - s * cay), cby - (s * cax + c * cay));
     }
 
+    /**
+     * Weighted fit: minimises sum w_k |T(a_k) - b_k|^2 over coordinate arrays
+     * of {@code n} pairs. Returns null when the weights sum to zero.
+     */
+    public static RigidTransform fitWeighted(double[] ax, double[] ay, double[] bx, double[] by, double[] w, int n) {
+        double sw = 0, cax = 0, cay = 0, cbx = 0, cby = 0;
+        for (int k = 0; k < n; k++) {
+            sw += w[k];
+            cax += w[k] * ax[k];
+            cay += w[k] * ay[k];
+            cbx += w[k] * bx[k];
+            cby += w[k] * by[k];
+        }
+        if (!(sw > 0)) {
+            return null;
+        }
+        cax /= sw;
+        cay /= sw;
+        cbx /= sw;
+        cby /= sw;
+        double dot = 0, cross = 0;
+        for (int k = 0; k < n; k++) {
+            double ux = ax[k] - cax, uy = ay[k] - cay, vx = bx[k] - cbx, vy = by[k] - cby;
+            dot += w[k] * (ux * vx + uy * vy);
+            cross += w[k] * (ux * vy - uy * vx);
+        }
+        double angle = (dot == 0 && cross == 0) ? 0 : Math.atan2(cross, dot);
+        double c = Math.cos(angle), s = Math.sin(angle);
+        return new RigidTransform(angle, cbx - (c * cax - s * cay), cby - (s * cax + c * cay));
+    }
+
     /** Fit over pairs given by two equally long index arrays. */
     public static RigidTransform fit(PointSet a, int[] ia, PointSet b, int[] ib) {
         return fit(a, ia, b, ib, Math.min(ia.length, ib.length));

@@ -66,6 +66,23 @@ public final class RigidTransform {
         return new RigidTransform(-angle, itx, ity);
     }
 
+    /**
+     * The point that {@code a} and {@code b} move alike, a(j) = b(j): the fixed
+     * point of b^-1 a, or null when the two differ in angle by less than
+     * {@code minAngle} radians (then the point is ill-defined).
+     */
+    public static double[] commonPoint(RigidTransform a, RigidTransform b, double minAngle) {
+        RigidTransform rel = b.inverse().after(a);
+        double angle = rel.angle();
+        if (Math.abs(angle) < minAngle) {
+            return null;
+        }
+        // solve (I - R) j = t
+        double c = Math.cos(angle), s = Math.sin(angle);
+        double det = (1 - c) * (1 - c) + s * s;
+        return new double[] {((1 - c) * rel.tx() - s * rel.ty()) / det, (s * rel.tx() + (1 - c) * rel.ty()) / det};
+    }
+
     static double normalizeAngle(double a) {
         double r = Math.IEEEremainder(a, 2 * Math.PI);
         return r <= -Math.PI ? r + 2 * Math.PI : r;

@@ -1,7 +1,9 @@
 package org.rigidparts.core;
 
 import java.util.Collections;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 
 /**
  * The result of either pipeline: a part label for every input point of each
@@ -17,9 +19,21 @@ public final class Segmentation {
     private final List<Part> parts;
     private final List<Joint> joints;
     private final double resolution;
+    private final double scale;
+    private final Map<String, Double> stageMillis;
 
     public Segmentation(String method, PointSet pose1, PointSet pose2, int[] labels1, int[] labels2,
             List<Part> parts, List<Joint> joints, double resolution) {
+        this(method, pose1, pose2, labels1, labels2, parts, joints, resolution, Double.NaN,
+                Collections.<String, Double>emptyMap());
+    }
+
+    /**
+     * @param scale the object's radius of gyration, px (see {@link PreparedPair#scale()})
+     * @param stageMillis wall time of each pipeline stage, in the order they ran
+     */
+    public Segmentation(String method, PointSet pose1, PointSet pose2, int[] labels1, int[] labels2,
+            List<Part> parts, List<Joint> joints, double resolution, double scale, Map<String, Double> stageMillis) {
         if (labels1.length != pose1.size() || labels2.length != pose2.size()) {
             throw new IllegalArgumentException("one label per point is required");
         }
@@ -31,6 +45,8 @@ public final class Segmentation {
         this.parts = Collections.unmodifiableList(new java.util.ArrayList<>(parts));
         this.joints = Collections.unmodifiableList(new java.util.ArrayList<>(joints));
         this.resolution = resolution;
+        this.scale = scale;
+        this.stageMillis = Collections.unmodifiableMap(new LinkedHashMap<>(stageMillis));
     }
 
     /** Name of the pipeline that produced this result, e.g. "linear". */
@@ -63,6 +79,16 @@ public final class Segmentation {
     /** The estimated resolution (median nearest-neighbour distance) used to derive parameters. */
     public double resolution() {
         return resolution;
+    }
+
+    /** The object's radius of gyration used to derive feature radii, px; NaN if not recorded. */
+    public double scale() {
+        return scale;
+    }
+
+    /** Milliseconds per stage, in the order the stages ran. */
+    public Map<String, Double> stageMillis() {
+        return stageMillis;
     }
 
     public Part part(int id) {

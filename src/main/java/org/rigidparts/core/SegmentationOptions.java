@@ -23,6 +23,24 @@ public final class SegmentationOptions {
     private final int jointNeighbours;
     private final double adjacencyRadius;
     private final long seed;
+    private final int normalNeighbours;
+    private final double normalRadius;
+    private final int featureNeighbours;
+    private final double featureRadius;
+    private final String histogramLayout;
+    private final int histogramBins;
+    private final String histogramDistance;
+    private final boolean uniqueHistograms;
+    private final boolean orientNormals;
+    private final double ransacOverlap;
+    private final double ransacConfidence;
+    private final int ransacMaxIterations;
+    private final double jointOverlap;
+    private final double minJointWeight;
+    private final String jointSearch;
+    private final double minPartFraction;
+    private final boolean largestOverlapOnly;
+    private final boolean erodeOverlaps;
 
     private SegmentationOptions(Builder b) {
         this.noiseKeepFraction = b.noiseKeepFraction;
@@ -36,6 +54,24 @@ public final class SegmentationOptions {
         this.jointNeighbours = b.jointNeighbours;
         this.adjacencyRadius = b.adjacencyRadius;
         this.seed = b.seed;
+        this.normalNeighbours = b.normalNeighbours;
+        this.normalRadius = b.normalRadius;
+        this.featureNeighbours = b.featureNeighbours;
+        this.featureRadius = b.featureRadius;
+        this.histogramLayout = b.histogramLayout;
+        this.histogramBins = b.histogramBins;
+        this.histogramDistance = b.histogramDistance;
+        this.uniqueHistograms = b.uniqueHistograms;
+        this.orientNormals = b.orientNormals;
+        this.ransacOverlap = b.ransacOverlap;
+        this.ransacConfidence = b.ransacConfidence;
+        this.ransacMaxIterations = b.ransacMaxIterations;
+        this.jointOverlap = b.jointOverlap;
+        this.minJointWeight = b.minJointWeight;
+        this.jointSearch = b.jointSearch;
+        this.minPartFraction = b.minPartFraction;
+        this.largestOverlapOnly = b.largestOverlapOnly;
+        this.erodeOverlaps = b.erodeOverlaps;
     }
 
     public static SegmentationOptions defaults() {
@@ -59,6 +95,24 @@ public final class SegmentationOptions {
         b.jointNeighbours = jointNeighbours;
         b.adjacencyRadius = adjacencyRadius;
         b.seed = seed;
+        b.normalNeighbours = normalNeighbours;
+        b.normalRadius = normalRadius;
+        b.featureNeighbours = featureNeighbours;
+        b.featureRadius = featureRadius;
+        b.histogramLayout = histogramLayout;
+        b.histogramBins = histogramBins;
+        b.histogramDistance = histogramDistance;
+        b.uniqueHistograms = uniqueHistograms;
+        b.orientNormals = orientNormals;
+        b.ransacOverlap = ransacOverlap;
+        b.ransacConfidence = ransacConfidence;
+        b.ransacMaxIterations = ransacMaxIterations;
+        b.jointOverlap = jointOverlap;
+        b.minJointWeight = minJointWeight;
+        b.jointSearch = jointSearch;
+        b.minPartFraction = minPartFraction;
+        b.largestOverlapOnly = largestOverlapOnly;
+        b.erodeOverlaps = erodeOverlaps;
         return b;
     }
 
@@ -129,13 +183,167 @@ public final class SegmentationOptions {
         return seed;
     }
 
+    // ---- feature-based pipeline (thesis chapter 4); g is the object's radius of gyration ----
+
+    /** Most neighbours for a normal (thesis NN); {@code Integer.MAX_VALUE}: all within the radius. */
+    public int normalNeighbours() {
+        return normalNeighbours;
+    }
+
+    /** Normal neighbourhood radius, px; auto: max(1.6 r, 0.06 g), so a tracing has a neighbour on each side. */
+    public double normalRadius(double resolution, double scale) {
+        return isAuto(normalRadius) ? Math.max(1.6 * resolution, 0.06 * scale) : normalRadius;
+    }
+
+    /**
+     * The normal neighbourhood's radius bound, px: with a neighbour count set and
+     * the radius left at auto, the count alone decides (the thesis's NN), so
+     * there is no bound (infinity); otherwise {@link #normalRadius}.
+     */
+    public double normalSearchRadius(double resolution, double scale) {
+        return normalNeighbours != Integer.MAX_VALUE && isAuto(normalRadius) ? Double.POSITIVE_INFINITY
+                : normalRadius(resolution, scale);
+    }
+
+    /** As {@link #normalSearchRadius} for the feature neighbourhood (the thesis's FN). */
+    public double featureSearchRadius(double resolution, double scale) {
+        return featureNeighbours != Integer.MAX_VALUE && isAuto(featureRadius) ? Double.POSITIVE_INFINITY
+                : featureRadius(resolution, scale);
+    }
+
+    /** Most neighbours for a feature histogram (thesis FN); {@code Integer.MAX_VALUE}: all within the radius. */
+    public int featureNeighbours() {
+        return featureNeighbours;
+    }
+
+    /** Feature neighbourhood radius, px; auto: max(3 r, 0.13 g), about the width of a limb. */
+    public double featureRadius(double resolution, double scale) {
+        return isAuto(featureRadius) ? Math.max(3.0 * resolution, 0.13 * scale) : featureRadius;
+    }
+
+    /** "joint" (q^2 bins, thesis eq. 4.7) or "separate" (q bins per feature, as in PCL). */
+    public String histogramLayout() {
+        return histogramLayout;
+    }
+
+    /** Intervals q per feature; 0 = auto: 11 for the separate layout, 5 for the joint one. */
+    public int histogramBins() {
+        if (histogramBins > 0) {
+            return histogramBins;
+        }
+        return "joint".equals(histogramLayout) ? 5 : 11;
+    }
+
+    /** "L2", "chi2" or "KL" (thesis eq. 4.9-4.11). */
+    public String histogramDistance() {
+        return histogramDistance;
+    }
+
+    /** Match only the "unique" histograms outside mean +- sigma (thesis 4.1.3); the thesis used all in 2D. */
+    public boolean uniqueHistograms() {
+        return uniqueHistograms;
+    }
+
+    /** Flip normals globally by propagation (thesis 4.1.1); the thesis skipped it in 2D (4.2.4). */
+    public boolean orientNormals() {
+        return orientNormals;
+    }
+
+    /**
+     * Closest-point distance under which a moved point overlaps the other pose,
+     * for RANSAC (thesis tau RANSAC), px; auto: 0.5 r + 1: half the spacing plus the
+     * pixel rounding of both poses.
+     */
+    public double ransacOverlap(double resolution) {
+        return isAuto(ransacOverlap) ? 0.5 * resolution + 1.0 : ransacOverlap;
+    }
+
+    /** Probability p that RANSAC draws one all-inlier sample: N = log(1-p) / log(1-w^2). */
+    public double ransacConfidence() {
+        return ransacConfidence;
+    }
+
+    public int ransacMaxIterations() {
+        return ransacMaxIterations;
+    }
+
+    /**
+     * Closest-point distance for joint rotation (thesis tau JR), px; auto: as for
+     * RANSAC, 0.5 r + 1. The thesis needed it looser (6-7 px against 3) because
+     * it rotated about an inexact joint; our pivot search removes that error.
+     */
+    public double jointOverlap(double resolution) {
+        return isAuto(jointOverlap) ? 0.5 * resolution + 1.0 : jointOverlap;
+    }
+
+    /** Minimum joint weight W (thesis eq. 4.13, 4.14); points weighted less do not count. */
+    public double minJointWeight() {
+        return minJointWeight;
+    }
+
+    /**
+     * How a linked part's motion is searched: "overlap" (default: pivot and
+     * angle that give the largest overlapping cluster), "full" (the thesis's
+     * weighted error, eq. 4.14, over the whole circle, coarse to fine) or
+     * "greedy" (the thesis's descent from the principal-axis guess, 4.3.4).
+     */
+    public String jointSearch() {
+        return jointSearch;
+    }
+
+    /** A part or cluster needs at least this share of a pose's points (and 5 points) to count. */
+    public double minPartFraction() {
+        return minPartFraction;
+    }
+
+    /**
+     * Keep only the largest overlapping cluster as a part, as the thesis does
+     * (4.2.5, 4.2.7); by default every overlapping cluster of a part's size counts.
+     */
+    public boolean largestOverlapOnly() {
+        return largestOverlapOnly;
+    }
+
+    /** Leave the points of a new part that lie next to the rest of its cluster unassigned (our addition). */
+    public boolean erodeOverlaps() {
+        return erodeOverlaps;
+    }
+
+    /**
+     * The thesis's own choices for the feature method (chapter 4): largest
+     * overlapping cluster only, no erosion, greedy joint rotation about the
+     * contact estimates. Thresholds stay derived from the data.
+     */
+    public Builder thesisFeatureChoices() {
+        return toBuilder().largestOverlapOnly(true).erodeOverlaps(false).jointSearch("greedy");
+    }
+
+    /** Fewest points of a meaningful part in a pose of {@code n} object points. */
+    public int minPartPoints(int n) {
+        return Math.max(5, (int) Math.ceil(minPartFraction * n));
+    }
+
     /** The parameters with auto values resolved, one "key=value" per entry. */
-    public String describe(double resolution) {
+    public String describe(double resolution, double scale) {
         return String.format(Locale.ROOT,
-                "resolution=%.3f grow_radius=%.3f noise_keep=%.3f match_threshold=%.3f match_trim=%.2f "
-                        + "icp_iterations=%d max_depth=%d joint_neighbours=%d adjacency=%.3f seed=%d",
-                resolution, growRadius(resolution), noiseKeepFraction, matchThreshold(resolution),
-                matchTrim, icpIterations, maxTreeDepth, jointNeighbours, adjacencyRadius(resolution), seed);
+                "resolution=%.3f scale=%.1f grow_radius=%.3f noise_keep=%.3f seed=%d%n"
+                        + "  linear: match_threshold=%.3f match_trim=%.2f icp_iterations=%d max_depth=%d "
+                        + "joint_neighbours=%d adjacency=%.3f%n"
+                        + "  feature: normal_radius=%.2f normal_neighbours=%s feature_radius=%.2f "
+                        + "feature_neighbours=%s layout=%s bins=%d distance=%s unique=%b orient=%b "
+                        + "ransac_overlap=%.2f ransac_confidence=%.3f ransac_max=%d joint_overlap=%.2f "
+                        + "min_weight=%.2f rotation=%s min_part=%.3f largest_only=%b erode=%b",
+                resolution, scale, growRadius(resolution), noiseKeepFraction, seed, matchThreshold(resolution),
+                matchTrim, icpIterations, maxTreeDepth, jointNeighbours, adjacencyRadius(resolution),
+                normalRadius(resolution, scale), count(normalNeighbours), featureRadius(resolution, scale),
+                count(featureNeighbours), histogramLayout, histogramBins(), histogramDistance, uniqueHistograms,
+                orientNormals, ransacOverlap(resolution), ransacConfidence, ransacMaxIterations,
+                jointOverlap(resolution), minJointWeight, jointSearch, minPartFraction, largestOverlapOnly,
+                erodeOverlaps);
+    }
+
+    private static String count(int k) {
+        return k == Integer.MAX_VALUE ? "all" : Integer.toString(k);
     }
 
     private static boolean isAuto(double v) {
@@ -155,8 +363,159 @@ public final class SegmentationOptions {
         private int jointNeighbours = 4;
         private double adjacencyRadius = AUTO;
         private long seed = 1L;
+        private int normalNeighbours = Integer.MAX_VALUE;
+        private double normalRadius = AUTO;
+        private int featureNeighbours = Integer.MAX_VALUE;
+        private double featureRadius = AUTO;
+        private String histogramLayout = "joint";
+        private int histogramBins = 0;
+        private String histogramDistance = "L2";
+        private boolean uniqueHistograms = false;
+        private boolean orientNormals = false;
+        private double ransacOverlap = AUTO;
+        private double ransacConfidence = 0.99;
+        private int ransacMaxIterations = 5000;
+        private double jointOverlap = AUTO;
+        private double minJointWeight = 0.3;
+        private String jointSearch = "overlap";
+        private double minPartFraction = 0.02;
+        private boolean largestOverlapOnly = false;
+        private boolean erodeOverlaps = true;
 
         private Builder() {
+        }
+
+        public Builder largestOverlapOnly(boolean v) {
+            largestOverlapOnly = v;
+            return this;
+        }
+
+        public Builder erodeOverlaps(boolean v) {
+            erodeOverlaps = v;
+            return this;
+        }
+
+        public Builder normalNeighbours(int v) {
+            normalNeighbours = atLeastOne("normal neighbours", v);
+            return this;
+        }
+
+        public Builder normalRadius(double v) {
+            normalRadius = positiveOrAuto("normal radius", v);
+            return this;
+        }
+
+        public Builder featureNeighbours(int v) {
+            featureNeighbours = atLeastOne("feature neighbours", v);
+            return this;
+        }
+
+        public Builder featureRadius(double v) {
+            featureRadius = positiveOrAuto("feature radius", v);
+            return this;
+        }
+
+        public Builder histogramLayout(String v) {
+            String l = v.toLowerCase(Locale.ROOT);
+            if (!l.equals("joint") && !l.equals("separate")) {
+                throw new IllegalArgumentException("histogram layout must be joint or separate: " + v);
+            }
+            histogramLayout = l;
+            return this;
+        }
+
+        public Builder histogramBins(int v) {
+            if (v < 0 || v > 64) {
+                throw new IllegalArgumentException("histogram bins must be in [0, 64] (0 = auto): " + v);
+            }
+            histogramBins = v;
+            return this;
+        }
+
+        public Builder histogramDistance(String v) {
+            String d = v.toUpperCase(Locale.ROOT).replace("-", "").replace("_", "");
+            switch (d) {
+                case "L2":
+                case "EUCLIDEAN":
+                    histogramDistance = "L2";
+                    break;
+                case "CHI2":
+                case "CHISQUARE":
+                    histogramDistance = "chi2";
+                    break;
+                case "KL":
+                case "KULLBACKLEIBLER":
+                    histogramDistance = "KL";
+                    break;
+                default:
+                    throw new IllegalArgumentException("histogram distance must be L2, chi2 or KL: " + v);
+            }
+            return this;
+        }
+
+        public Builder uniqueHistograms(boolean v) {
+            uniqueHistograms = v;
+            return this;
+        }
+
+        public Builder orientNormals(boolean v) {
+            orientNormals = v;
+            return this;
+        }
+
+        public Builder ransacOverlap(double v) {
+            ransacOverlap = positiveOrAuto("RANSAC overlap", v);
+            return this;
+        }
+
+        public Builder ransacConfidence(double v) {
+            if (!(v > 0 && v < 1)) {
+                throw new IllegalArgumentException("RANSAC confidence must be in (0, 1): " + v);
+            }
+            ransacConfidence = v;
+            return this;
+        }
+
+        public Builder ransacMaxIterations(int v) {
+            ransacMaxIterations = atLeastOne("RANSAC iterations", v);
+            return this;
+        }
+
+        public Builder jointOverlap(double v) {
+            jointOverlap = positiveOrAuto("joint overlap", v);
+            return this;
+        }
+
+        public Builder minJointWeight(double v) {
+            if (!(v >= 0 && v < 1)) {
+                throw new IllegalArgumentException("min joint weight must be in [0, 1): " + v);
+            }
+            minJointWeight = v;
+            return this;
+        }
+
+        public Builder jointSearch(String v) {
+            String m = v.toLowerCase(Locale.ROOT);
+            if (!m.equals("overlap") && !m.equals("full") && !m.equals("greedy")) {
+                throw new IllegalArgumentException("joint search must be overlap, full or greedy: " + v);
+            }
+            jointSearch = m;
+            return this;
+        }
+
+        public Builder minPartFraction(double v) {
+            if (!(v > 0 && v < 0.5)) {
+                throw new IllegalArgumentException("min part fraction must be in (0, 0.5): " + v);
+            }
+            minPartFraction = v;
+            return this;
+        }
+
+        private static int atLeastOne(String name, int v) {
+            if (v < 1) {
+                throw new IllegalArgumentException(name + " must be at least 1: " + v);
+            }
+            return v;
         }
 
         public Builder noiseKeepFraction(double v) {

@@ -64,28 +64,19 @@ public final class JointEstimator {
     }
 
     /** Smallest relative rotation, radians, from which the pivot of two motions is well defined. */
-    static final double MIN_PIVOT_ANGLE = Math.toRadians(5);
+    public static final double MIN_PIVOT_ANGLE = Math.toRadians(5);
 
     /**
      * The fixed point of the relative motion Tb^-1 Ta in pose 1, if the parts
      * turned against each other by at least {@link #MIN_PIVOT_ANGLE} and the
      * point lies within {@code reach} of the contact; else null.
      */
-    static double[] pivot(RigidTransform ta, RigidTransform tb, double[] contact, double reach) {
-        RigidTransform rel = tb.inverse().after(ta);
-        double angle = rel.angle();
-        if (Math.abs(angle) < MIN_PIVOT_ANGLE) {
+    public static double[] pivot(RigidTransform ta, RigidTransform tb, double[] contact, double reach) {
+        double[] j = RigidTransform.commonPoint(ta, tb, MIN_PIVOT_ANGLE);
+        if (j == null || Math.hypot(j[0] - contact[0], j[1] - contact[1]) > reach) {
             return null;
         }
-        // Solve (I - R) j = t for the fixed point j.
-        double c = Math.cos(angle), s = Math.sin(angle);
-        double det = (1 - c) * (1 - c) + s * s;
-        double jx = ((1 - c) * rel.tx() - s * rel.ty()) / det;
-        double jy = (s * rel.tx() + (1 - c) * rel.ty()) / det;
-        if (Math.hypot(jx - contact[0], jy - contact[1]) > reach) {
-            return null;
-        }
-        return new double[] {jx, jy};
+        return j;
     }
 
     /**

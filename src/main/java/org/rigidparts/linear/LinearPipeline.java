@@ -11,6 +11,7 @@ import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.RigidTransform;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.core.StageTimer;
 
 /**
  * The linear approach of thesis chapter 3: subdivide both poses along their
@@ -30,23 +31,25 @@ public final class LinearPipeline {
 
     public static Segmentation run(PointSet pose1, PointSet pose2, SegmentationOptions options,
             ProgressListener progress) {
-        progress.progress("Removing noise", 0.0);
+        StageTimer timer = new StageTimer(progress);
+        timer.begin("Removing noise", 0.0);
         PreparedPair prepared = PreparedPair.prepare(pose1, pose2, options);
-        return run(prepared, options, progress);
+        return run(prepared, options, progress, timer);
     }
 
-    public static Segmentation run(PreparedPair prepared, SegmentationOptions options, ProgressListener progress) {
+    static Segmentation run(PreparedPair prepared, SegmentationOptions options, ProgressListener progress,
+            StageTimer timer) {
         double r = prepared.resolution();
         PointSet o1 = prepared.object(1);
         PointSet o2 = prepared.object(2);
         Icp icp = new Icp(options.icpIterations(), Math.max(1.0, r), options.matchTrim());
         ClusterMatcher matcher = new ClusterMatcher(o1, o2, icp, options.matchThreshold(r));
 
-        progress.progress("Building the cluster tree", 0.1);
+        timer.begin("Cluster tree", 0.1);
         ClusterTree tree = new ClusterTree(o1, o2, matcher, options.maxTreeDepth(), progress);
         List<ClusterPair> leaves = tree.leaves(new ClusterPair(all(o1.size()), all(o2.size())));
 
-        progress.progress("Merging sub clusters", 0.7);
+        timer.begin("Merging", 0.7);
         List<ClusterPair> merged = SubclusterMerger.merge(leaves, matcher);
 
         int[] l1 = new int[o1.size()];
@@ -67,16 +70,17 @@ public final class LinearPipeline {
                     c.registration.symmetricError()));
         }
 
-        progress.progress("Estimating joints", 0.9);
+        timer.begin("Joints", 0.9);
         JointEstimator joints = new JointEstimator(options.jointNeighbours(), options.adjacencyRadius(r));
         RigidTransform[] motions = new RigidTransform[parts.size() + 1];
         for (Part p : parts) {
             motions[p.id()] = p.transform();
         }
         List<Joint> found = joints.estimate(o1, l1, o2, l2, parts.size(), motions);
+        timer.end();
         progress.progress("Done", 1.0);
-        return new Segmentation(NAME, prepared.input(1), prepared.input(2),
-                prepared.inputLabels(1, l1), prepared.inputLabels(2, l2), parts, found, r);
+        return new Segmentation(NAME, prepared.input(1), prepared.input(2), prepared.inputLabels(1, l1),
+                prepared.inputLabels(2, l2), parts, found, r, prepared.scale(), timer.millis());
     }
 
     private static int[] all(int n) {

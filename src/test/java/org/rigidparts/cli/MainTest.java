@@ -143,9 +143,38 @@ class MainTest {
     }
 
     @Test
-    void featureMethodSaysItIsNotBuiltYet() {
-        assertEquals(1, run("segment", "--method", "feature", "--out", tmp.toFile().getPath()));
-        assertTrue(err().contains("The feature-based method is not built yet"), err());
+    void featureMethodWritesResultsAndDebugPictures() {
+        File dir = tmp.toFile();
+        assertEquals(0, run("segment", "--method", "feature", "--debug", "--verbose", "--out", dir.getPath()));
+        String stem = SegmentCommand.SAMPLE_NAME;
+        for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png", "-matches.png",
+            "-aligned.png"}) {
+            assertTrue(new File(dir, stem + suffix).isFile(), "missing " + stem + suffix);
+        }
+        for (String stage : new String[] {"Normals", "FPFH", "Matching", "RANSAC", "Part detection"}) {
+            assertTrue(out().contains(stage), "no timing for " + stage + ": " + out());
+        }
+    }
+
+    @Test
+    void tooSparseForFeatureNeighbourhoodsSaysSo() throws IOException {
+        File dir = tmp.toFile();
+        ImageStack s = new ImageStack(400, 400);
+        for (int slice = 0; slice < 2; slice++) {
+            ByteProcessor bp = new ByteProcessor(400, 400);
+            bp.setValue(255);
+            bp.fill();
+            for (int k = 0; k < 12; k++) {
+                bp.set(20 + 30 * k, 50 + slice * 5 + (k % 2) * 200, 0);
+            }
+            s.addSlice(bp);
+        }
+        File sparse = new File(dir, "sparse.tif");
+        StackFiles.save(new ImagePlus("sparse", s), sparse);
+        assertEquals(1, run("segment", "--method", "feature", "--noise-keep", "0", "--feature-radius", "5", "--out",
+                dir.getPath(), sparse.getPath()));
+        assertTrue(err().contains("Too few points for feature neighbourhoods"), err());
+        assertFalse(err().contains("Exception"), err());
     }
 
     @Test

@@ -1,0 +1,66 @@
+package org.rigidparts.feature;
+
+/**
+ * Distances between feature histograms (thesis 4.1.4, eq. 4.9-4.11).
+ * Histograms are stored in percent per feature block, so that the thesis's
+ * rule for empty bins, "replace a zero by 1" in a division or logarithm,
+ * acts like one count.
+ */
+public enum HistogramDistance {
+    /** Squared Euclidean distance, eq. 4.9. */
+    L2,
+    /** Chi-square, eq. 4.10; an empty denominator is replaced by 1. */
+    CHI_SQUARE,
+    /**
+     * Symmetric Kullback-Leibler (eq. 4.11) with the sign fixed:
+     * sum (a - b) ln(a / b), which is never negative; the text's |a - b|
+     * would make every bin with a < b count negatively. Empty bins are
+     * replaced by 1 in both factors, which keeps every term non-negative.
+     */
+    KL;
+
+    public double between(double[] a, int offA, double[] b, int offB, int bins) {
+        double s = 0;
+        switch (this) {
+            case L2:
+                for (int k = 0; k < bins; k++) {
+                    double d = a[offA + k] - b[offB + k];
+                    s += d * d;
+                }
+                return s;
+            case CHI_SQUARE:
+                for (int k = 0; k < bins; k++) {
+                    double x = a[offA + k], y = b[offB + k];
+                    double d = x - y;
+                    double sum = x + y;
+                    s += d * d / (sum == 0 ? 1 : sum);
+                }
+                return s;
+            case KL:
+                for (int k = 0; k < bins; k++) {
+                    double x = a[offA + k], y = b[offB + k];
+                    double xs = x == 0 ? 1 : x, ys = y == 0 ? 1 : y;
+                    s += (xs - ys) * Math.log(xs / ys);
+                }
+                return s;
+            default:
+                throw new IllegalStateException();
+        }
+    }
+
+    public static HistogramDistance parse(String s) {
+        switch (s.toUpperCase(java.util.Locale.ROOT).replace("-", "").replace("_", "")) {
+            case "L2":
+            case "EUCLIDEAN":
+                return L2;
+            case "CHI2":
+            case "CHISQUARE":
+                return CHI_SQUARE;
+            case "KL":
+            case "KULLBACKLEIBLER":
+                return KL;
+            default:
+                throw new IllegalArgumentException("unknown histogram distance \"" + s + "\"; use L2, chi2 or KL");
+        }
+    }
+}

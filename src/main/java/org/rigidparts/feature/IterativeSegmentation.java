@@ -1,0 +1,393 @@
+package org.rigidparts.feature;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Deque;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Random;
+import java.util.Set;
+import org.rigidparts.core.GridIndex;
+import org.rigidparts.core.IntList;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.RegionGrowing;
+import org.rigidparts.core.RigidTransform;
+import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.core.StageTimer;
+
+/**
+ * The iterative segmentation of thesis Algorithm 4.1. RANSAC on feature
+ * matches finds the largest rigid part; from each part found, the unassigned
+ * clusters that touch it are paired across the poses by their joints and
+ * detected by joint rotation, depth first (a stack, as in the thesis). When
+ * no linked cluster is left, RANSAC runs again on what is unassigned. Every
+ * round assigns points or ends the search, so it terminates on every input.
+ */
+final class IterativeSegmentation {
+    /** RANSAC restarts on left-over clusters before giving up. */
+    static final int MAX_RESTARTS = 20;
+
+    private final PointSet o1;
+    private final PointSet o2;
+    private final Descriptors d1;
+    private final Descriptors d2;
+    private final SegmentationOptions options;
+    private final double r;
+    private final double scale;
+    private final double growRadius;
+    private final double adjacency;
+    private final double jointMatchDistance;
+    private final double pivotReach;
+    private final int minPart1;
+    private final int minPart2;
+    private final int[] labels1;
+    private final int[] labels2;
+    private final List<DetectedPart> parts = new ArrayList<>();
+    private final Set<String> tried = new HashSet<>();
+    private final FeatureDiagnostics diagnostics;
+    private final StageTimer timer;
+
+    IterativeSegmentation(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, SegmentationOptions options,
+            double r, double scale, FeatureDiagnostics diagnostics, StageTimer timer) {
+        this.o1 = o1;
+        this.o2 = o2;
+        this.d1 = d1;
+        this.d2 = d2;
+        this.options = options;
+        this.r = r;
+        this.scale = scale;
+        this.growRadius = options.growRadius(r);
+        this.adjacency = options.adjacencyRadius(r);
+        this.jointMatchDistance = 2 * options.featureRadius(r, scale);
+        this.pivotReach = 2 * options.featureRadius(r, scale);
+        this.minPart1 = options.minPartPoints(o1.size());
+        this.minPart2 = options.minPartPoints(o2.size());
+        this.labels1 = new int[o1.size()];
+        this.labels2 = new int[o2.size()];
+        this.diagnostics = diagnostics;
+        this.timer = timer;
+    }
+
+    List<DetectedPart> run() {
+        Random rng = new Random(options.seed());
+        for (int restart = 0; restart <= MAX_RESTARTS; restart++) {
+            DetectedPart lrp = largestRigidPart(rng, restart == 0);
+            if (lrp == null) {
+                break;
+            }
+            timer.begin("Part detection", 0.6);
+            Deque<DetectedPart> stack = new ArrayDeque<>();
+            stack.push(lrp);
+            while (!stack.isEmpty()) {
+                DetectedPart linked = detectLinked(stack.peek());
+                if (linked == null) {
+                    stack.pop();
+                } else {
+                    stack.push(linked);
+                }
+            }
+        }
+        return parts;
+    }
+
+    int[] labels(int pose) {
+        return pose == 1 ? labels1 : labels2;
+    }
+
+    /** Thesis 4.2.4-4.2.5: reciprocal feature matches among the unassigned points, then RANSAC. */
+    private DetectedPart largestRigidPart(Random rng, boolean first) {
+        timer.begin("Matching", 0.3);
+        int[] cand1 = unassignedInClusters(o1, labels1, minPart1);
+        int[] cand2 = unassignedInClusters(o2, labels2, minPart2);
+        if (cand1.length < minPart1 || cand2.length < minPart2) {
+            return null;
+        }
+        HistogramDistance distance = HistogramDistance.parse(options.histogramDistance());
+        int[] m1 = options.uniqueHistograms() ? FeatureMatcher.unique(d1.histograms, cand1, d1.bins, distance) : cand1;
+        int[] m2 = options.uniqueHistograms() ? FeatureMatcher.unique(d2.histograms, cand2, d2.bins, distance) : cand2;
+        Correspondences cs = FeatureMatcher.reciprocal(d1.histograms, m1, d2.histograms, m2, d1.bins, distance);
+        Subset src = new Subset(o1, cand1, growRadius);
+        Subset dst = new Subset(o2, cand2, growRadius);
+        Correspondences slots = toSlots(cs, o1.size(), cand1, o2.size(), cand2);
+
+        timer.begin("RANSAC", 0.4);
+        // with the thesis's "largest cluster only", a cluster must hold all the part's points: no floor
+        int floor1 = options.largestOverlapOnly() ? Integer.MAX_VALUE : minPart1;
+        int floor2 = options.largestOverlapOnly() ? Integer.MAX_VALUE : minPart2;
+        LrpRansac ransac = new LrpRansac(options.ransacOverlap(r), growRadius, options.featureRadius(r, scale),
+                options.ransacConfidence(), options.ransacMaxIterations(), r, floor1, floor2);
+        LrpRansac.Result res = ransac.run(src, dst, slots, rng);
+        if (first) {
+            diagnostics.matchSource = sourcesOf(cs);
+            diagnostics.matchTarget = targetsOf(cs);
+            if (res != null) {
+                diagnostics.inlierSource = pick(slots, res.inliers, src.members, true);
+                diagnostics.inlierTarget = pick(slots, res.inliers, dst.members, false);
+                diagnostics.ransacIterations = res.iterations;
+            }
+        }
+        if (res == null) {
+            return null;
+        }
+        Overlap o = options.erodeOverlaps() ? res.overlap.eroded(src, dst, erosion(options.ransacOverlap(r)))
+                : res.overlap;
+        if (o.cluster1.length < minPart1 || o.cluster2.length < minPart2) {
+            return null;
+        }
+        return addPart(members(src, o.cluster1), members(dst, o.cluster2), res.transform, 0, null);
+    }
+
+    /**
+     * Thesis 4.2.6-4.2.7: pair the unassigned clusters touching {@code p} by
+     * reciprocal closest joints, and detect the first untried pair by joint
+     * rotation. Returns the new part, or null when no pair is left.
+     */
+    private DetectedPart detectLinked(DetectedPart p) {
+        while (true) {
+            List<int[]> c1 = clusters(o1, labels1, minPart1);
+            List<int[]> c2 = clusters(o2, labels2, minPart2);
+            PointSet p1 = o1.subset(p.members1), p2 = o2.subset(p.members2);
+            GridIndex i1 = new GridIndex(p1, Math.max(1.0, adjacency)), i2 = new GridIndex(p2, Math.max(1.0, adjacency));
+            double[][] j1 = contacts(c1, o1, p1, i1);
+            double[][] j2 = contacts(c2, o2, p2, i2);
+            int[] pair = bestPair(p, c1, j1, c2, j2);
+            if (pair == null) {
+                return null;
+            }
+            int[] a = c1.get(pair[0]), b = c2.get(pair[1]);
+            tried.add(key(p, a, b));
+            DetectedPart q = rotateIntoPlace(p, a, j1[pair[0]], b, j2[pair[1]]);
+            if (q != null) {
+                return q;
+            }
+        }
+    }
+
+    private DetectedPart rotateIntoPlace(DetectedPart parent, int[] a, double[] ja, int[] b, double[] jb) {
+        Subset src = new Subset(o1, a, growRadius);
+        Subset dst = new Subset(o2, b, growRadius);
+        if ("overlap".equals(options.jointSearch())) {
+            LinkedPartSearch.Result res = new LinkedPartSearch(options.jointOverlap(r), options.minJointWeight())
+                    .run(src, dst, ja[0], ja[1], parent.motion, new Subset(o1, parent.members1, growRadius), pivotReach,
+                            pivotReach / 2);
+            double tau = options.jointOverlap(r);
+            RigidTransform t = res.transform;
+            Overlap o = options.largestOverlapOnly() ? Overlap.of(src, dst, t, tau, growRadius)
+                    : Overlap.meaningful(src, dst, t, tau, growRadius, minPart1, minPart2);
+            if (options.erodeOverlaps()) {
+                o = o.eroded(src, dst, erosion(tau));
+            }
+            double qx = parent.motion.applyX(res.pivotX, res.pivotY), qy = parent.motion.applyY(res.pivotX, res.pivotY);
+            boolean ok = o.cluster1.length >= minPart1 && o.cluster2.length >= minPart2;
+            diagnostics.rotations.add(new FeatureDiagnostics.Rotation(parent.id, ok ? parts.size() + 1 : 0, res.pivotX,
+                    res.pivotY, qx, qy, new double[] {res.angle}, new double[] {res.cost}, res.angle));
+            if (!ok) {
+                return null;
+            }
+            return addPart(members(src, o.cluster1), members(dst, o.cluster2), t, parent.id,
+                    new double[] {res.pivotX, res.pivotY, qx, qy});
+        }
+        boolean greedy = "greedy".equals(options.jointSearch());
+        JointRotation jr = new JointRotation(options.minJointWeight(), greedy);
+        // The thesis rotates about the two contact estimates. A joint is fixed in its parent,
+        // though, so we search for the pivot near the pose-1 estimate that the parent's motion
+        // carries onto the pose-2 cluster (see JointRotation); the greedy, thesis-like mode keeps
+        // the two estimates.
+        JointRotation.Result rot = greedy
+                ? jr.run(src.points, ja[0], ja[1], dst.points, dst.index, jb[0], jb[1])
+                : jr.run(src.points, ja[0], ja[1], parent.motion, dst.points, dst.index, pivotReach);
+        RigidTransform t = rot.transform;
+        Overlap o = options.largestOverlapOnly() ? Overlap.of(src, dst, t, options.jointOverlap(r), growRadius)
+                : Overlap.meaningful(src, dst, t, options.jointOverlap(r), growRadius, minPart1, minPart2);
+        if (options.erodeOverlaps()) {
+            o = o.eroded(src, dst, erosion(options.jointOverlap(r)));
+        }
+        diagnostics.rotations.add(new FeatureDiagnostics.Rotation(parent.id, o.cluster1.length >= minPart1
+                && o.cluster2.length >= minPart2 ? parts.size() + 1 : 0, rot.j1x, rot.j1y, rot.j2x, rot.j2y,
+                rot.pathAngles, rot.pathErrors, rot.angle));
+        if (o.cluster1.length < minPart1 || o.cluster2.length < minPart2) {
+            return null;
+        }
+        return addPart(members(src, o.cluster1), members(dst, o.cluster2), t, parent.id,
+                new double[] {rot.j1x, rot.j1y, rot.j2x, rot.j2y});
+    }
+
+    /**
+     * Pose-1 and pose-2 clusters whose joints are each other's closest, once
+     * the pose-1 joint is moved by the parent's motion (thesis 4.2.6), and
+     * not tried before; the pair with the largest pose-1 cluster first.
+     */
+    private int[] bestPair(DetectedPart p, List<int[]> c1, double[][] j1, List<int[]> c2, double[][] j2) {
+        int[] best = null;
+        int bestSize = -1;
+        for (int a = 0; a < c1.size(); a++) {
+            if (j1[a] == null) {
+                continue;
+            }
+            double x = p.motion.applyX(j1[a][0], j1[a][1]), y = p.motion.applyY(j1[a][0], j1[a][1]);
+            int b = closest(x, y, j2);
+            if (b < 0 || Math.hypot(j2[b][0] - x, j2[b][1] - y) > jointMatchDistance) {
+                continue;
+            }
+            if (closestBack(j2[b], j1, p.motion) != a || tried.contains(key(p, c1.get(a), c2.get(b)))) {
+                continue;
+            }
+            if (c1.get(a).length > bestSize) {
+                bestSize = c1.get(a).length;
+                best = new int[] {a, b};
+            }
+        }
+        return best;
+    }
+
+    private static int closest(double x, double y, double[][] joints) {
+        int best = -1;
+        double bestD = Double.POSITIVE_INFINITY;
+        for (int k = 0; k < joints.length; k++) {
+            if (joints[k] != null) {
+                double d = Math.hypot(joints[k][0] - x, joints[k][1] - y);
+                if (d < bestD) {
+                    bestD = d;
+                    best = k;
+                }
+            }
+        }
+        return best;
+    }
+
+    private static int closestBack(double[] j, double[][] joints1, RigidTransform t) {
+        int best = -1;
+        double bestD = Double.POSITIVE_INFINITY;
+        for (int k = 0; k < joints1.length; k++) {
+            if (joints1[k] != null) {
+                double x = t.applyX(joints1[k][0], joints1[k][1]), y = t.applyY(joints1[k][0], joints1[k][1]);
+                double d = Math.hypot(j[0] - x, j[1] - y);
+                if (d < bestD) {
+                    bestD = d;
+                    best = k;
+                }
+            }
+        }
+        return best;
+    }
+
+    private double[][] contacts(List<int[]> clusters, PointSet o, PointSet part, GridIndex partIndex) {
+        double[][] j = new double[clusters.size()][];
+        for (int k = 0; k < clusters.size(); k++) {
+            j[k] = ContactJoint.estimate(o.subset(clusters.get(k)), part, partIndex, adjacency);
+        }
+        return j;
+    }
+
+    private static String key(DetectedPart p, int[] a, int[] b) {
+        return p.id + ":" + a[0] + ":" + a.length + ":" + b[0] + ":" + b.length;
+    }
+
+    /**
+     * How far the overlap is eroded from the rest of its cluster: within
+     * tau / sin(20 degrees), about 3 tau, of a joint, a neighbour turned by 20
+     * degrees still lies within tau.
+     */
+    private static double erosion(double tau) {
+        return tau / Math.sin(Math.toRadians(20));
+    }
+
+    private DetectedPart addPart(int[] m1, int[] m2, RigidTransform motion, int parent, double[] joint) {
+        int id = parts.size() + 1;
+        for (int i : m1) {
+            labels1[i] = id;
+        }
+        for (int i : m2) {
+            labels2[i] = id;
+        }
+        DetectedPart p = new DetectedPart(id, m1, m2, motion, parent, joint);
+        parts.add(p);
+        return p;
+    }
+
+    /** Unassigned points grouped into clusters of at least {@code min} points (thesis 4.2.6). */
+    private List<int[]> clusters(PointSet o, int[] labels, int min) {
+        boolean[] mask = new boolean[o.size()];
+        for (int i = 0; i < mask.length; i++) {
+            mask[i] = labels[i] == 0;
+        }
+        RegionGrowing.Components c = RegionGrowing.grow(o, new GridIndex(o, Math.max(1.0, growRadius)), growRadius,
+                mask);
+        List<IntList> members = new ArrayList<>();
+        for (int k = 0; k < c.count(); k++) {
+            members.add(new IntList());
+        }
+        for (int i = 0; i < o.size(); i++) {
+            int k = c.componentOf(i);
+            if (k >= 0) {
+                members.get(k).add(i);
+            }
+        }
+        List<int[]> out = new ArrayList<>();
+        for (IntList m : members) {
+            if (m.size() >= min) {
+                out.add(m.toArray());
+            }
+        }
+        return out;
+    }
+
+    private int[] unassignedInClusters(PointSet o, int[] labels, int min) {
+        IntList all = new IntList();
+        for (int[] c : clusters(o, labels, min)) {
+            all.addAll(c);
+        }
+        int[] a = all.toArray();
+        java.util.Arrays.sort(a);
+        return a;
+    }
+
+    private static int[] members(Subset s, int[] slots) {
+        int[] m = new int[slots.length];
+        for (int k = 0; k < slots.length; k++) {
+            m[k] = s.members[slots[k]];
+        }
+        java.util.Arrays.sort(m);
+        return m;
+    }
+
+    private static Correspondences toSlots(Correspondences cs, int n1, int[] cand1, int n2, int[] cand2) {
+        int[] slot1 = new int[n1], slot2 = new int[n2];
+        for (int k = 0; k < cand1.length; k++) {
+            slot1[cand1[k]] = k;
+        }
+        for (int k = 0; k < cand2.length; k++) {
+            slot2[cand2[k]] = k;
+        }
+        int[] s = new int[cs.size()], t = new int[cs.size()];
+        for (int k = 0; k < cs.size(); k++) {
+            s[k] = slot1[cs.source(k)];
+            t[k] = slot2[cs.target(k)];
+        }
+        return new Correspondences(s, t);
+    }
+
+    private static int[] sourcesOf(Correspondences cs) {
+        int[] s = new int[cs.size()];
+        for (int k = 0; k < s.length; k++) {
+            s[k] = cs.source(k);
+        }
+        return s;
+    }
+
+    private static int[] targetsOf(Correspondences cs) {
+        int[] t = new int[cs.size()];
+        for (int k = 0; k < t.length; k++) {
+            t[k] = cs.target(k);
+        }
+        return t;
+    }
+
+    private static int[] pick(Correspondences slots, int[] inliers, int[] members, boolean source) {
+        int[] out = new int[inliers.length];
+        for (int k = 0; k < inliers.length; k++) {
+            out[k] = members[source ? slots.source(inliers[k]) : slots.target(inliers[k])];
+        }
+        return out;
+    }
+}

@@ -1,0 +1,193 @@
+package org.rigidparts.feature;
+
+import java.util.Random;
+import org.rigidparts.core.Icp;
+import org.rigidparts.core.IntList;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.Procrustes;
+import org.rigidparts.core.RigidTransform;
+
+/**
+ * RANSAC for the largest rigid part (thesis 4.2.5, 4.3.3). Each sample of
+ * two correspondences gives a rigid motion (the thesis solved an affine one
+ * from two pairs, which is underdetermined); a sample is skipped when its two
+ * points are too close for a stable angle, or when the two pairs' distances
+ * disagree by more than a rigid motion allows. A hypothesis scores the size
+ * of the largest pose-1 cluster it overlaps. The number of draws follows
+ * N = log(1 - p) / log(1 - w^2), with w the best hypothesis's share of
+ * inlier correspondences, up to a cap; the thesis's eq. 4.12 is not that
+ * formula. The winner is refined on all its inlier correspondences and by
+ * ICP on its cluster. The thesis scores the largest overlapping cluster; we
+ * score all overlapping clusters of a part's size (see Overlap.meaningful).
+ */
+final class LrpRansac {
+    /** Outcome: the motion, the two clusters (slots into the subsets) and the inlier correspondences. */
+    static final class Result {
+        final RigidTransform transform;
+        final Overlap overlap;
+        final int[] inliers;
+        final int iterations;
+
+        Result(RigidTransform transform, Overlap overlap, int[] inliers, int iterations) {
+            this.transform = transform;
+            this.overlap = overlap;
+            this.inliers = inliers;
+            this.iterations = iterations;
+        }
+    }
+
+    private final double tau;
+    private final double growRadius;
+    private final double inlierDistance;
+    private final double minBaseline;
+    private final double confidence;
+    private final int maxIterations;
+    private final double resolution;
+
+    private final int min1;
+    private final int min2;
+
+    /**
+     * @param min1 smallest overlapping cluster that counts in pose 1 ({@code min2}: pose 2);
+     *        {@code Integer.MAX_VALUE} keeps the thesis's largest cluster only
+     */
+    LrpRansac(double tau, double growRadius, double minBaseline, double confidence, int maxIterations,
+            double resolution, int min1, int min2) {
+        this.min1 = min1;
+        this.min2 = min2;
+        this.tau = tau;
+        this.growRadius = growRadius;
+        this.inlierDistance = 2 * tau;
+        this.minBaseline = minBaseline;
+        this.confidence = confidence;
+        this.maxIterations = maxIterations;
+        this.resolution = resolution;
+    }
+
+    /**
+     * @param src the pose-1 candidates, {@code dst} the pose-2 candidates
+     * @param cs correspondences as slots into src and dst
+     * @return null when no valid sample exists
+     */
+    Result run(Subset src, Subset dst, Correspondences cs, Random rng) {
+        int m = cs.size();
+        if (m < 2) {
+            return null;
+        }
+        RigidTransform best = null;
+        int bestScore = -1;
+        int bestInliers = 0;
+        long needed = maxIterations;
+        int it = 0;
+        int draws = 0;
+        // Degenerate samples do not count as iterations, but draws are capped too, so this ends.
+        while (it < needed && draws < 20L * maxIterations) {
+            draws++;
+            int a = rng.nextInt(m), b = rng.nextInt(m - 1);
+            if (b >= a) {
+                b++;
+            }
+            RigidTransform t = sample(src.points, dst.points, cs, a, b);
+            if (t == null) {
+                continue;
+            }
+            it++;
+            int score = score(src, dst, t);
+            if (score > bestScore) {
+                bestScore = score;
+                best = t;
+                bestInliers = inliers(src.points, dst.points, cs, t).length;
+                double w = bestInliers / (double) m;
+                needed = Math.min(maxIterations, requiredIterations(w));
+            }
+        }
+        if (best == null) {
+            return null;
+        }
+        RigidTransform refined = refine(src, dst, cs, best);
+        Overlap o = overlap(src, dst, refined);
+        if (o.cluster1.length < bestScore) {
+            refined = best; // refinement must not lose support
+            o = overlap(src, dst, best);
+        }
+        return new Result(refined, o, inliers(src.points, dst.points, cs, refined), it);
+    }
+
+    /**
+     * The points a hypothesis overlaps, in clusters of a part's size (see
+     * {@link Overlap#meaningful}); with no such floor, the thesis's largest cluster.
+     */
+    private int score(Subset src, Subset dst, RigidTransform t) {
+        return overlapSource(src, dst, t).length;
+    }
+
+    private int[] overlapSource(Subset src, Subset dst, RigidTransform t) {
+        return min1 == Integer.MAX_VALUE ? Overlap.sourceCluster(src, dst, t, tau, growRadius)
+                : Overlap.meaningfulSource(src, dst, t, tau, growRadius, min1);
+    }
+
+    private Overlap overlap(Subset src, Subset dst, RigidTransform t) {
+        return min1 == Integer.MAX_VALUE ? Overlap.of(src, dst, t, tau, growRadius)
+                : Overlap.meaningful(src, dst, t, tau, growRadius, min1, min2);
+    }
+
+    long requiredIterations(double w) {
+        if (w <= 0) {
+            return maxIterations;
+        }
+        double p2 = w * w;
+        if (p2 >= 1) {
+            return 1;
+        }
+        return (long) Math.ceil(Math.log(1 - confidence) / Math.log(1 - p2));
+    }
+
+    private RigidTransform sample(PointSet s, PointSet d, Correspondences cs, int a, int b) {
+        int sa = cs.source(a), sb = cs.source(b), ta = cs.target(a), tb = cs.target(b);
+        double ds = Math.hypot(s.x(sa) - s.x(sb), s.y(sa) - s.y(sb));
+        double dd = Math.hypot(d.x(ta) - d.x(tb), d.y(ta) - d.y(tb));
+        if (ds < minBaseline || dd < minBaseline || Math.abs(ds - dd) > 2 * inlierDistance) {
+            return null;
+        }
+        return Procrustes.fit(s, new int[] {sa, sb}, d, new int[] {ta, tb});
+    }
+
+    private int[] inliers(PointSet s, PointSet d, Correspondences cs, RigidTransform t) {
+        IntList in = new IntList();
+        double lim = inlierDistance * inlierDistance;
+        for (int k = 0; k < cs.size(); k++) {
+            int i = cs.source(k), j = cs.target(k);
+            double dx = t.applyX(s.x(i), s.y(i)) - d.x(j), dy = t.applyY(s.x(i), s.y(i)) - d.y(j);
+            if (dx * dx + dy * dy <= lim) {
+                in.add(k);
+            }
+        }
+        return in.toArray();
+    }
+
+    /** Procrustes on all inlier correspondences, then ICP of the overlapping cluster onto the other pose. */
+    private RigidTransform refine(Subset src, Subset dst, Correspondences cs, RigidTransform t) {
+        int[] in = inliers(src.points, dst.points, cs, t);
+        RigidTransform r = t;
+        if (in.length >= 3) {
+            int[] a = new int[in.length], b = new int[in.length];
+            for (int k = 0; k < in.length; k++) {
+                a[k] = cs.source(in[k]);
+                b[k] = cs.target(in[k]);
+            }
+            RigidTransform fit = Procrustes.fit(src.points, a, dst.points, b);
+            if (score(src, dst, fit) >= score(src, dst, t)) {
+                r = fit;
+            }
+        }
+        int[] cluster = overlapSource(src, dst, r);
+        if (cluster.length >= 3) {
+            Icp.Result icp = new Icp(30, Math.max(1.0, resolution)).register(src.points.subset(cluster), dst.points,
+                    dst.index, r);
+            if (score(src, dst, icp.transform()) >= cluster.length) {
+                r = icp.transform();
+            }
+        }
+        return r;
+    }
+}
