@@ -57,7 +57,7 @@
         <directory>test-data</directory>
         <targetPath>org/rigidparts/sample</targetPath>
         <includes>
-          <include>puppet-arms-traced.tif</include>
+          <include>puppet-arms-dense.tif</include>
         </includes>
       </resource>
     </resources>

@@ -21,20 +21,13 @@ import org.rigidparts.imagej.StackFiles;
 import org.rigidparts.io.CsvTables;
 
 /** {@code evaluate}: point accuracy, adjusted Rand index, part counts and joint error against ground truth. */
-final class EvaluateCommand {
-    private final PrintStream out;
-    private final PrintStream err;
-
+final class EvaluateCommand extends Command {
     EvaluateCommand(PrintStream out, PrintStream err) {
-        this.out = out;
-        this.err = err;
+        super(out, err);
     }
 
-    int run(String[] argv) {
-        if (Main.wantsHelp(argv)) {
-            out.println(Main.USAGE);
-            return 0;
-        }
+    @Override
+    int execute(String[] argv) {
         Args a = Args.parse(argv, 1, OptionFlags.with("method", "csv", "labels", "joints"),
                 Collections.singleton("markdown"));
         if (a.positional.isEmpty()) {
@@ -50,7 +43,7 @@ final class EvaluateCommand {
             methodName = "given";
             scores.add(scoreGiven(new File(a.positional.get(0)), new File(a.get("labels", "")), a.get("joints", null)));
         } else {
-            Method method = Method.parse(a.get("method", "linear"));
+            Method method = Method.parse(a.get("method", "feature"));
             methodName = method.key();
             SegmentationOptions options = OptionFlags.parse(a);
             for (File f : expand(a.positional)) {

@@ -13,20 +13,13 @@ import org.rigidparts.generate.GeneratedCase;
 import org.rigidparts.imagej.CaseFiles;
 
 /** {@code generate}: draws every case of the {@link Catalog} with its ground truth. */
-final class GenerateCommand {
-    private final PrintStream out;
-    private final PrintStream err;
-
+final class GenerateCommand extends Command {
     GenerateCommand(PrintStream out, PrintStream err) {
-        this.out = out;
-        this.err = err;
+        super(out, err);
     }
 
-    int run(String[] argv) {
-        if (Main.wantsHelp(argv)) {
-            out.println(Main.USAGE);
-            return 0;
-        }
+    @Override
+    int execute(String[] argv) {
         Args a = Args.parse(argv, 1, new HashSet<>(Arrays.asList("out")), Collections.<String>emptySet());
         File dir = new File(a.get("out", "test-data"));
         for (CaseSpec spec : Catalog.testData()) {

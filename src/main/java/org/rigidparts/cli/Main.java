@@ -12,16 +12,20 @@ public final class Main {
             "",
             "Commands:",
             "  segment   segment two-slice stacks of black hull points on white",
-            "            [--method linear|feature] [--out DIR] [--verbose] [PARAMETERS] [FILE...]",
+            "            [--method feature|linear] [--out DIR] [--verbose] [--debug] [PARAMETERS] [FILE...]",
             "            With no FILE it runs on the bundled sample puppet pair. Per input it writes",
             "            <stem>-labels.tif, <stem>-parts.csv, <stem>-joints.csv and <stem>-overlay.png",
-            "            into DIR (default: rigid-parts-out).",
+            "            into DIR (default: rigid-parts-out). The default method is feature; --verbose",
+            "            prints the parameters and the time of each stage, --debug (feature) writes",
+            "            <stem>-matches.png (correspondences, RANSAC inliers) and <stem>-aligned.png.",
             "  evaluate  score segmentations against ground truth (<name>-truth.tif and -truth.csv)",
-            "            [--method linear|feature] [--csv FILE] [--markdown] [PARAMETERS] CASE_OR_FOLDER...",
+            "            [--method feature|linear] [--csv FILE] [--markdown] [PARAMETERS] CASE_OR_FOLDER...",
             "                runs the method on each case and scores it;",
             "            --labels LABELS.tif [--joints JOINTS.csv] CASE.tif",
             "                scores an existing label stack.",
             "  generate  remake the test data with ground truth  [--out DIR] (default: test-data)",
+            "  study     the feature method's parameter study (thesis Table 4.1, 4.4.1) as Markdown",
+            "            [--out FILE] [--thesis-data DIR] [CASE_FOLDER] (defaults: ../shared/thesis-data, test-data)",
             "",
             OptionFlags.HELP,
             "",
@@ -49,6 +53,8 @@ public final class Main {
                     return new EvaluateCommand(out, err).run(args);
                 case "generate":
                     return new GenerateCommand(out, err).run(args);
+                case "study":
+                    return new StudyCommand(out, err).run(args);
                 default:
                     err.println("rigid-parts: unknown command \"" + args[0] + "\"; see --help.");
                     return 2;

@@ -35,7 +35,7 @@ final class OptionFlags {
             "  --feature-neighbours N|all most neighbours for a histogram (thesis FN; default all in the radius)",
             "  --layout joint|separate  histogram layout (default joint: 5 x 5 bins of phi and theta)",
             "  --bins Q                 intervals per feature (default 11 separate, 5 joint)",
-            "  --distance L2|chi2|KL    histogram distance for matching (default L2)",
+            "  --distance chi2|L2|KL    histogram distance for matching (default chi2)",
             "  --unique true|false      match only the unique histograms, mean +- sigma (default false)",
             "  --orient-normals true|false  flip normals globally by propagation (default false)",
             "  --ransac-overlap D|auto  closest-point distance for RANSAC overlap (auto: 0.5 r + 1)",

@@ -25,26 +25,19 @@ import org.rigidparts.render.DebugPictures;
 import org.rigidparts.render.OverlayPicture;
 
 /** {@code segment}: label stacks, CSV tables and overlay pictures for each input stack. */
-final class SegmentCommand {
+final class SegmentCommand extends Command {
     /** The bundled sample pair, a copy of one test-data case. */
-    static final String SAMPLE_NAME = "puppet-arms-traced";
+    static final String SAMPLE_NAME = "puppet-arms-dense";
     static final String SAMPLE_RESOURCE = "/org/rigidparts/sample/" + SAMPLE_NAME + ".tif";
 
-    private final PrintStream out;
-    private final PrintStream err;
-
     SegmentCommand(PrintStream out, PrintStream err) {
-        this.out = out;
-        this.err = err;
+        super(out, err);
     }
 
-    int run(String[] argv) {
-        if (Main.wantsHelp(argv)) {
-            out.println(Main.USAGE);
-            return 0;
-        }
+    @Override
+    int execute(String[] argv) {
         Args a = Args.parse(argv, 1, OptionFlags.with("method", "out"), new HashSet<>(Arrays.asList("verbose", "debug")));
-        Method method = Method.parse(a.get("method", "linear"));
+        Method method = Method.parse(a.get("method", "feature"));
         SegmentationOptions options = OptionFlags.parse(a);
         File outDir = new File(a.get("out", "rigid-parts-out"));
         boolean verbose = a.has("verbose");

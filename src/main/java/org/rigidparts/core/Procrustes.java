@@ -17,27 +17,16 @@ public final class Procrustes {
         if (count <= 0) {
             return RigidTransform.IDENTITY;
         }
-        double cax = 0, cay = 0, cbx = 0, cby = 0;
+        double[] ax = new double[count], ay = new double[count], bx = new double[count], by = new double[count];
+        double[] w = new double[count];
         for (int k = 0; k < count; k++) {
-            cax += a.x(ia[k]);
-            cay += a.y(ia[k]);
-            cbx += b.x(ib[k]);
-            cby += b.y(ib[k]);
+            ax[k] = a.x(ia[k]);
+            ay[k] = a.y(ia[k]);
+            bx[k] = b.x(ib[k]);
+            by[k] = b.y(ib[k]);
+            w[k] = 1;
         }
-        cax /= count;
-        cay /= count;
-        cbx /= count;
-        cby /= count;
-        double dot = 0, cross = 0;
-        for (int k = 0; k < count; k++) {
-            double ux = a.x(ia[k]) - cax, uy = a.y(ia[k]) - cay;
-            double vx = b.x(ib[k]) - cbx, vy = b.y(ib[k]) - cby;
-            dot += ux * vx + uy * vy;
-            cross += ux * vy - uy * vx;
-        }
-        double angle = (dot == 0 && cross == 0) ? 0 : Math.atan2(cross, dot);
-        double c = Math.cos(angle), s = Math.sin(angle);
-        return new RigidTransform(angle, cbx - (c * cax - s * cay), cby - (s * cax + c * cay));
+        return fitWeighted(ax, ay, bx, by, w, count);
     }
 
     /**

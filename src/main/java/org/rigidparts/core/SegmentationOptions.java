@@ -369,7 +369,7 @@ public final class SegmentationOptions {
         private double featureRadius = AUTO;
         private String histogramLayout = "joint";
         private int histogramBins = 0;
-        private String histogramDistance = "L2";
+        private String histogramDistance = "chi2";
         private boolean uniqueHistograms = false;
         private boolean orientNormals = false;
         private double ransacOverlap = AUTO;

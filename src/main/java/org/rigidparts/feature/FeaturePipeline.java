@@ -65,6 +65,33 @@ public final class FeaturePipeline {
     }
 
     /**
+     * Only the first stages: the reciprocal feature matches between the two
+     * cleaned poses, as object-point indices of {@code prepared}. For studies of
+     * the descriptors and distances (thesis 4.4.1).
+     */
+    public static Correspondences matches(PreparedPair prepared, SegmentationOptions options) {
+        StageTimer timer = new StageTimer(ProgressListener.NONE);
+        double r = prepared.resolution(), scale = prepared.scale();
+        Descriptors d1 = Descriptors.compute(prepared.object(1), options, r, scale, timer, 0);
+        Descriptors d2 = Descriptors.compute(prepared.object(2), options, r, scale, timer, 0);
+        HistogramDistance distance = HistogramDistance.parse(options.histogramDistance());
+        int[] c1 = all(prepared.object(1).size()), c2 = all(prepared.object(2).size());
+        if (options.uniqueHistograms()) {
+            c1 = FeatureMatcher.unique(d1.histograms, c1, d1.bins, distance);
+            c2 = FeatureMatcher.unique(d2.histograms, c2, d2.bins, distance);
+        }
+        return FeatureMatcher.reciprocal(d1.histograms, c1, d2.histograms, c2, d1.bins, distance);
+    }
+
+    private static int[] all(int n) {
+        int[] a = new int[n];
+        for (int i = 0; i < n; i++) {
+            a[i] = i;
+        }
+        return a;
+    }
+
+    /**
      * A joint for every part found through another (thesis 4.2.6), placed
      * where both final motions agree when the parts turned against each other
      * (as in the linear pipeline, thesis 3.4), else at the detection's

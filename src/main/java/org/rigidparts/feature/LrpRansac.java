@@ -92,6 +92,9 @@ final class LrpRansac {
                 continue;
             }
             it++;
+            if (bestScore > 0 && quickOverlap(src, dst, t) < 0.5 * bestScore) {
+                continue; // cannot come close to the best: skip the full score
+            }
             int score = score(src, dst, t);
             if (score > bestScore) {
                 bestScore = score;
@@ -129,6 +132,26 @@ final class LrpRansac {
     private Overlap overlap(Subset src, Subset dst, RigidTransform t) {
         return min1 == Integer.MAX_VALUE ? Overlap.of(src, dst, t, tau, growRadius)
                 : Overlap.meaningful(src, dst, t, tau, growRadius, min1, min2);
+    }
+
+    /**
+     * An estimate of how many pose-1 points a hypothesis overlaps, from every
+     * k-th point (at most about 200 looked at). The full score counts only
+     * overlapping points, so a hypothesis whose estimate is far below the best
+     * score can be dropped without scoring it.
+     */
+    private double quickOverlap(Subset src, Subset dst, RigidTransform t) {
+        int n = src.size();
+        int stride = Math.max(1, n / 200);
+        double tau2 = tau * tau;
+        int hits = 0;
+        for (int i = 0; i < n; i += stride) {
+            double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
+            int j = dst.index.nearest(x, y);
+            double dx = dst.points.x(j) - x, dy = dst.points.y(j) - y;
+            hits += dx * dx + dy * dy <= tau2 ? 1 : 0;
+        }
+        return hits * (double) n / ((n + stride - 1) / stride);
     }
 
     long requiredIterations(double w) {

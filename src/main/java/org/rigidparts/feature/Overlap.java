@@ -7,13 +7,13 @@ import org.rigidparts.core.RegionGrowing;
 import org.rigidparts.core.RigidTransform;
 
 /**
- * The largest overlapping clusters under a motion (thesis 4.2.5, 4.3.4):
- * pose-1 points that land within tau of a pose-2 point, grown into clusters,
- * the largest kept; then the pose-2 points within tau of that moved cluster,
- * grown likewise.
+ * Overlapping clusters under a motion (thesis 4.2.5, 4.3.4): pose-1 points
+ * that land within tau of a pose-2 point, grown into clusters; then the pose-2
+ * points within tau of the kept pose-1 clusters, grown likewise. Either the
+ * largest cluster is kept (the thesis) or every cluster of a part's size.
  */
 final class Overlap {
-    /** Slots into each subset of the two largest clusters; empty arrays when nothing overlaps. */
+    /** Slots into each subset of the kept clusters; empty arrays when nothing overlaps. */
     final int[] cluster1;
     final int[] cluster2;
 
@@ -24,33 +24,18 @@ final class Overlap {
 
     /**
      * Every overlapping cluster of at least {@code min1} (pose 1) or
-     * {@code min2} (pose 2) points, together. The thesis keeps only the
-     * largest cluster; but a hull is a thin outline, and the two sides of a
-     * torso or a limb meet only where the next parts attach, so one rigid part
-     * often overlaps as two or more clusters. Specks that overlap by chance are
-     * smaller than a part and stay out.
+     * {@code min2} (pose 2) points and a quarter of the largest, together. The
+     * thesis keeps only the largest cluster; but a hull is a thin outline, and
+     * the two sides of a torso or a limb meet only where the next parts
+     * attach, so one rigid part often overlaps as two or more clusters of
+     * similar size. Specks, and the odd stretch of another part that happens
+     * to lie in the same place, are smaller and stay out.
      */
     static Overlap meaningful(Subset s, Subset d, RigidTransform t, double tau, double growRadius, int min1,
             int min2) {
-        int[] c1 = union(s.points, s.index, growRadius, within(s.points, t, d, tau), min1);
-        if (c1.length == 0) {
-            return new Overlap(c1, new int[0]);
-        }
-        double[] mx = new double[c1.length], my = new double[c1.length];
-        for (int k = 0; k < c1.length; k++) {
-            mx[k] = t.applyX(s.points.x(c1[k]), s.points.y(c1[k]));
-            my[k] = t.applyY(s.points.x(c1[k]), s.points.y(c1[k]));
-        }
-        PointSet moved = new PointSet(mx, my);
-        GridIndex movedIndex = new GridIndex(moved, Math.max(1.0, tau));
-        boolean[] m2 = new boolean[d.size()];
-        double tau2 = tau * tau;
-        for (int j = 0; j < d.size(); j++) {
-            int i = movedIndex.nearest(d.points.x(j), d.points.y(j));
-            double dx = moved.x(i) - d.points.x(j), dy = moved.y(i) - d.points.y(j);
-            m2[j] = dx * dx + dy * dy <= tau2;
-        }
-        return new Overlap(c1, union(d.points, d.index, growRadius, m2, min2));
+        int[] c1 = meaningfulSource(s, d, t, tau, growRadius, min1);
+        boolean[] m2 = targetMask(s, c1, d, t, tau);
+        return new Overlap(c1, m2 == null ? new int[0] : union(d.points, d.index, growRadius, m2, min2));
     }
 
     /** The pose-1 side of {@link #meaningful}: the RANSAC score. */
@@ -58,39 +43,22 @@ final class Overlap {
         return union(s.points, s.index, growRadius, within(s.points, t, d, tau), min1);
     }
 
-    private static int[] union(PointSet p, GridIndex index, double radius, boolean[] mask, int min) {
-        RegionGrowing.Components c = RegionGrowing.grow(p, index, radius, mask);
-        IntList out = new IntList();
-        for (int i = 0; i < p.size(); i++) {
-            int k = c.componentOf(i);
-            if (k >= 0 && c.size(k) >= min) {
-                out.add(i);
-            }
-        }
-        return out.toArray();
-    }
-
-    /** Only the pose-1 cluster: the RANSAC score, without the cost of the pose-2 side. */
-    static int[] sourceCluster(Subset s, Subset d, RigidTransform t, double tau, double growRadius) {
-        int n = s.size();
-        boolean[] mask = new boolean[n];
-        double tau2 = tau * tau;
-        boolean any = false;
-        for (int i = 0; i < n; i++) {
-            double x = t.applyX(s.points.x(i), s.points.y(i));
-            double y = t.applyY(s.points.x(i), s.points.y(i));
-            int j = d.index.nearest(x, y);
-            double dx = d.points.x(j) - x, dy = d.points.y(j) - y;
-            mask[i] = dx * dx + dy * dy <= tau2;
-            any |= mask[i];
-        }
-        return any ? largest(s.points, s.index, growRadius, mask) : new int[0];
-    }
-
+    /** The thesis's rule (4.2.5): the largest overlapping cluster in each pose. */
     static Overlap of(Subset s, Subset d, RigidTransform t, double tau, double growRadius) {
         int[] c1 = sourceCluster(s, d, t, tau, growRadius);
+        boolean[] m2 = targetMask(s, c1, d, t, tau);
+        return new Overlap(c1, m2 == null ? new int[0] : largest(d.points, d.index, growRadius, m2));
+    }
+
+    /** The pose-1 side of {@link #of}: the largest overlapping cluster. */
+    static int[] sourceCluster(Subset s, Subset d, RigidTransform t, double tau, double growRadius) {
+        return largest(s.points, s.index, growRadius, within(s.points, t, d, tau));
+    }
+
+    /** Pose-2 points within tau of the moved pose-1 cluster; null when the cluster is empty. */
+    private static boolean[] targetMask(Subset s, int[] c1, Subset d, RigidTransform t, double tau) {
         if (c1.length == 0) {
-            return new Overlap(c1, new int[0]);
+            return null;
         }
         double[] mx = new double[c1.length], my = new double[c1.length];
         for (int k = 0; k < c1.length; k++) {
@@ -101,15 +69,32 @@ final class Overlap {
         GridIndex movedIndex = new GridIndex(moved, Math.max(1.0, tau));
         boolean[] mask = new boolean[d.size()];
         double tau2 = tau * tau;
-        boolean any = false;
         for (int j = 0; j < d.size(); j++) {
             int i = movedIndex.nearest(d.points.x(j), d.points.y(j));
             double dx = moved.x(i) - d.points.x(j), dy = moved.y(i) - d.points.y(j);
             mask[j] = dx * dx + dy * dy <= tau2;
-            any |= mask[j];
         }
-        int[] c2 = any ? largest(d.points, d.index, growRadius, mask) : new int[0];
-        return new Overlap(c1, c2);
+        return mask;
+    }
+
+    /** Share of the largest overlapping cluster that another cluster needs to join it. */
+    static final double JOIN_SHARE = 0.25;
+
+    private static int[] union(PointSet p, GridIndex index, double radius, boolean[] mask, int min) {
+        RegionGrowing.Components c = RegionGrowing.grow(p, index, radius, mask);
+        if (c.count() == 0) {
+            return new int[0];
+        }
+        // the second side of a part is about as large as the first; a stray partial overlap is not
+        double floor = Math.max(min, JOIN_SHARE * c.size(c.largest()));
+        IntList out = new IntList();
+        for (int i = 0; i < p.size(); i++) {
+            int k = c.componentOf(i);
+            if (k >= 0 && c.size(k) >= floor) {
+                out.add(i);
+            }
+        }
+        return out.toArray();
     }
 
     /**

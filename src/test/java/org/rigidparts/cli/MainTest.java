@@ -47,7 +47,7 @@ class MainTest {
         for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png"}) {
             assertTrue(new File(dir, stem + suffix).isFile(), "missing " + stem + suffix);
         }
-        assertTrue(out().matches("(?s)sample puppet-arms-traced\\.tif: \\d+ parts, \\d+ joints, \\d+ ms.*"), out());
+        assertTrue(out().matches("(?s)sample puppet-arms-dense\\.tif: \\d+ parts, \\d+ joints, \\d+ ms.*"), out());
         List<String> joints = Files.readAllLines(new File(dir, stem + "-joints.csv").toPath());
         assertTrue(joints.get(0).startsWith("joint,part_a,part_b,x1,y1,x2,y2"));
         ImagePlus labels = StackFiles.open(new File(dir, stem + "-labels.tif"));
@@ -58,7 +58,8 @@ class MainTest {
     @Test
     void evaluateScoresACaseAndWritesCsv() throws IOException {
         File csv = new File(tmp.toFile(), "scores.csv");
-        assertEquals(0, run("evaluate", "--csv", csv.getPath(), new File(TestFiles.testData(), "chain2-dense.tif").getPath()));
+        assertEquals(0, run("evaluate", "--method", "linear", "--csv", csv.getPath(),
+                new File(TestFiles.testData(), "chain2-dense.tif").getPath()));
         assertTrue(out().contains("chain2-dense"), out());
         List<String> lines = Files.readAllLines(csv.toPath());
         assertEquals(2, lines.size());
