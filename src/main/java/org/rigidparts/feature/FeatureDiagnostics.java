@@ -21,9 +21,11 @@ public final class FeatureDiagnostics {
         public final double[] angles;
         public final double[] errors;
         public final double chosen;
+        /** The parent's angle: the child turned by chosen - parentAngle against it. */
+        public final double parentAngle;
 
         Rotation(int parent, int child, double j1x, double j1y, double j2x, double j2y, double[] angles,
-                double[] errors, double chosen) {
+                double[] errors, double chosen, double parentAngle) {
             this.parent = parent;
             this.child = child;
             this.j1x = j1x;
@@ -33,6 +35,7 @@ public final class FeatureDiagnostics {
             this.angles = angles;
             this.errors = errors;
             this.chosen = chosen;
+            this.parentAngle = parentAngle;
         }
     }
 

@@ -180,7 +180,8 @@ final class IterativeSegmentation {
             double qx = parent.motion.applyX(res.pivotX, res.pivotY), qy = parent.motion.applyY(res.pivotX, res.pivotY);
             boolean ok = o.cluster1.length >= minPart1 && o.cluster2.length >= minPart2;
             diagnostics.rotations.add(new FeatureDiagnostics.Rotation(parent.id, ok ? parts.size() + 1 : 0, res.pivotX,
-                    res.pivotY, qx, qy, new double[] {res.angle}, new double[] {res.cost}, res.angle));
+                    res.pivotY, qx, qy, new double[] {res.angle}, new double[] {res.cost}, res.angle,
+                    parent.motion.angle()));
             if (!ok) {
                 return null;
             }
@@ -204,7 +205,7 @@ final class IterativeSegmentation {
         }
         diagnostics.rotations.add(new FeatureDiagnostics.Rotation(parent.id, o.cluster1.length >= minPart1
                 && o.cluster2.length >= minPart2 ? parts.size() + 1 : 0, rot.j1x, rot.j1y, rot.j2x, rot.j2y,
-                rot.pathAngles, rot.pathErrors, rot.angle));
+                rot.pathAngles, rot.pathErrors, rot.angle, parent.motion.angle()));
         if (o.cluster1.length < minPart1 || o.cluster2.length < minPart2) {
             return null;
         }

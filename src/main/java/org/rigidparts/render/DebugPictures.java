@@ -49,7 +49,9 @@ public final class DebugPictures {
 
     /**
      * Pose 2 in light grey, with every pose-1 part moved by its motion in its
-     * colour; each joint rotation's pivot as a cross.
+     * colour; each joint rotation's pivot as a cross, with an arc from the
+     * parent's angle to the child's: the turn the search found (for the
+     * thesis's searches, the arc spans every angle it tried).
      */
     public static BufferedImage alignment(FeatureResult r, int width, int height) {
         BufferedImage img = canvas(width, height);
@@ -67,12 +69,32 @@ public final class DebugPictures {
                 }
             }
         }
-        g.setColor(Color.BLACK);
-        g.setStroke(new BasicStroke(1.5f));
         for (FeatureDiagnostics.Rotation rot : r.diagnostics().rotations()) {
             double x = rot.j2x, y = rot.j2y;
+            g.setColor(Color.BLACK);
+            g.setStroke(new BasicStroke(1.5f));
             g.draw(new Line2D.Double(x - 5, y - 5, x + 5, y + 5));
             g.draw(new Line2D.Double(x - 5, y + 5, x + 5, y - 5));
+            double from = rot.parentAngle, to = rot.chosen;
+            for (double a : rot.angles) {
+                from = Math.min(from, a);
+                to = Math.max(to, a);
+            }
+            if (rot.angles.length <= 1) {
+                from = Math.min(rot.parentAngle, rot.chosen);
+                to = Math.max(rot.parentAngle, rot.chosen);
+            }
+            double radius = 22;
+            // Java 2D arcs run counter-clockwise on screen, which is y up: negate the angles
+            g.setColor(rot.child > 0 ? new Color(0x117733) : new Color(0xCC3311));
+            g.setStroke(new BasicStroke(2f));
+            g.draw(new java.awt.geom.Arc2D.Double(x - radius, y - radius, 2 * radius, 2 * radius,
+                    -Math.toDegrees(to), Math.toDegrees(to - from), java.awt.geom.Arc2D.OPEN));
+            g.setStroke(new BasicStroke(1f));
+            g.draw(new Line2D.Double(x, y, x + radius * Math.cos(rot.parentAngle), y + radius * Math.sin(rot.parentAngle)));
+            double ex = x + radius * Math.cos(rot.chosen), ey = y + radius * Math.sin(rot.chosen);
+            g.draw(new Line2D.Double(x, y, ex, ey));
+            g.fill(new Ellipse2D.Double(ex - 3, ey - 3, 6, 6));
         }
         g.dispose();
         return img;
