@@ -1,10 +1,8 @@
 package org.rigidparts.cli;
 
 import ij.ImagePlus;
-import ij.io.Opener;
 import java.io.File;
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.PrintStream;
 import java.util.Arrays;
 import java.util.HashSet;
@@ -16,6 +14,7 @@ import org.rigidparts.core.PointSet;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
 import org.rigidparts.imagej.ImagePoints;
+import org.rigidparts.imagej.Sample;
 import org.rigidparts.imagej.StackFiles;
 import org.rigidparts.io.CsvTables;
 import org.rigidparts.core.ProgressListener;
@@ -26,9 +25,7 @@ import org.rigidparts.render.OverlayPicture;
 
 /** {@code segment}: label stacks, CSV tables and overlay pictures for each input stack. */
 final class SegmentCommand extends Command {
-    /** The bundled sample pair, a copy of one test-data case. */
-    static final String SAMPLE_NAME = "puppet-arms-dense";
-    static final String SAMPLE_RESOURCE = "/org/rigidparts/sample/" + SAMPLE_NAME + ".tif";
+    static final String SAMPLE_NAME = Sample.NAME;
 
     SegmentCommand(PrintStream out, PrintStream err) {
         super(out, err);
@@ -44,7 +41,7 @@ final class SegmentCommand extends Command {
         boolean debug = a.has("debug");
         int failures = 0;
         if (a.positional.isEmpty()) {
-            failures += segmentOne("sample " + SAMPLE_NAME + ".tif", SAMPLE_NAME, openSample(), method, options,
+            failures += segmentOne("sample " + SAMPLE_NAME + ".tif", SAMPLE_NAME, Sample.open(), method, options,
                     outDir, verbose, debug) ? 0 : 1;
         }
         for (String path : a.positional) {
@@ -106,21 +103,6 @@ final class SegmentCommand extends Command {
         CsvTables.writeParts(new File(outDir, stem + "-parts.csv"), s);
         CsvTables.writeJoints(new File(outDir, stem + "-joints.csv"), s.joints());
         OverlayPicture.write(s, width, height, new File(outDir, stem + "-overlay.png"));
-    }
-
-    static ImagePlus openSample() {
-        try (InputStream in = SegmentCommand.class.getResourceAsStream(SAMPLE_RESOURCE)) {
-            if (in == null) {
-                throw new InputException("The bundled sample is missing from this build.");
-            }
-            ImagePlus imp = new Opener().openTiff(in, SAMPLE_NAME + ".tif");
-            if (imp == null) {
-                throw new InputException("The bundled sample cannot be read.");
-            }
-            return imp;
-        } catch (IOException e) {
-            throw new InputException("The bundled sample cannot be read.");
-        }
     }
 
     static String stem(File f) {

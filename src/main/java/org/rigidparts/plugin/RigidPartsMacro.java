@@ -1,0 +1,122 @@
+package org.rigidparts.plugin;
+
+import ij.IJ;
+import ij.ImagePlus;
+import ij.ImageStack;
+import ij.WindowManager;
+import ij.gui.Overlay;
+import ij.measure.ResultsTable;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import org.rigidparts.Method;
+import org.rigidparts.RigidParts;
+import org.rigidparts.core.InputException;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.ProgressListener;
+import org.rigidparts.core.Segmentation;
+import org.rigidparts.imagej.ImagePoints;
+import org.rigidparts.imagej.StackFiles;
+
+/**
+ * The GUI-free entry point for macros and scripts: segment an image with the
+ * options of the Segment dialog and get the results, or show them.
+ * From a macro: {@code call("org.rigidparts.plugin.RigidPartsMacro.run", "method=feature")}
+ * segments the current image and returns a one-line summary.
+ */
+public final class RigidPartsMacro {
+    private RigidPartsMacro() {
+    }
+
+    /**
+     * Segments a two-slice image; "both" gives the feature result, then the
+     * linear one. Never changes the image.
+     */
+    public static List<Segmentation> segment(ImagePlus imp, PluginOptions o, ProgressListener progress) {
+        PointSet[] poses = ImagePoints.fromStack(imp);
+        List<Segmentation> out = new ArrayList<>();
+        if (!o.method.equals("linear")) {
+            out.add(RigidParts.segment(poses[0], poses[1], Method.FEATURE, o.options, progress));
+        }
+        if (!o.method.equals("feature")) {
+            out.add(RigidParts.segment(poses[0], poses[1], Method.LINEAR, o.options, progress));
+        }
+        return out;
+    }
+
+    /** For macro {@code call()}: segments the current image and shows the results; returns a summary. */
+    public static String run(String options) {
+        ImagePlus imp = WindowManager.getCurrentImage();
+        try {
+            if (imp == null) {
+                throw new InputException("No image is open.");
+            }
+            PluginOptions o = PluginOptions.parse(options);
+            List<Segmentation> results = segment(imp, o, IjProgress.INSTANCE);
+            show(imp, results, o);
+            return summary(imp, results);
+        } catch (InputException e) {
+            // a message that stops the macro, as IJ.error does in the GUI
+            IJ.error("Rigid Parts", e.getMessage());
+            return "error: " + e.getMessage();
+        }
+    }
+
+    /** Overlays on the image (the first result) and on a copy per further result; tables; log; label stacks. */
+    static void show(ImagePlus imp, List<Segmentation> results, PluginOptions o) {
+        ResultsTable parts = new ResultsTable();
+        ResultsTable joints = new ResultsTable();
+        for (int k = 0; k < results.size(); k++) {
+            Segmentation s = results.get(k);
+            Overlay overlay = PartOverlay.of(s);
+            if (k == 0) {
+                imp.setOverlay(overlay);
+            } else {
+                // the comparison view: the same pixels, the other method's overlay
+                ImagePlus view = new ImagePlus(imp.getShortTitle() + " (" + s.method() + ")",
+                        copy(imp.getStack()));
+                view.setOverlay(overlay);
+                view.show();
+            }
+            ResultTables.addParts(parts, s);
+            ResultTables.addJoints(joints, s);
+            IJ.log(summaryLine(imp, s));
+            if (o.labelStack) {
+                ImagePlus labels = StackFiles.labelStack(imp.getShortTitle() + "-labels-" + s.method(),
+                        imp.getWidth(), imp.getHeight(), s);
+                labels.getProcessor().setLut(LabelLut.create());
+                labels.getStack().setColorModel(LabelLut.create());
+                labels.setDisplayRange(0, 255);
+                labels.show();
+            }
+        }
+        if (o.tables) {
+            parts.show(ResultTables.PARTS_TITLE);
+            joints.show(ResultTables.JOINTS_TITLE);
+        }
+    }
+
+    private static ImageStack copy(ImageStack s) {
+        ImageStack c = new ImageStack(s.getWidth(), s.getHeight());
+        for (int i = 1; i <= s.getSize(); i++) {
+            c.addSlice(s.getSliceLabel(i), s.getProcessor(i).duplicate());
+        }
+        return c;
+    }
+
+    static String summaryLine(ImagePlus imp, Segmentation s) {
+        return String.format(Locale.ROOT, "Rigid Parts (%s) on %s: %d parts, %d joints, resolution %.2f px",
+                s.method(), imp.getTitle(), s.parts().size(), s.joints().size(), s.resolution());
+    }
+
+    private static String summary(ImagePlus imp, List<Segmentation> results) {
+        StringBuilder b = new StringBuilder();
+        for (Segmentation s : results) {
+            if (b.length() > 0) {
+                b.append("; ");
+            }
+            b.append(summaryLine(imp, s));
+        }
+        return b.toString();
+    }
+}

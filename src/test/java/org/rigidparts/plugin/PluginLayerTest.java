@@ -1,0 +1,109 @@
+package org.rigidparts.plugin;
+
+import static org.junit.jupiter.api.Assertions.assertArrayEquals;
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import ij.ImagePlus;
+import ij.gui.OvalRoi;
+import ij.gui.Overlay;
+import ij.gui.ImageRoi;
+import ij.gui.Roi;
+import ij.measure.ResultsTable;
+import java.io.File;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import org.junit.jupiter.api.Test;
+import org.rigidparts.TestFiles;
+import org.rigidparts.core.InputException;
+import org.rigidparts.core.ProgressListener;
+import org.rigidparts.core.Segmentation;
+import org.rigidparts.imagej.StackFiles;
+
+/** The plugin's GUI-free layer: options, overlays and tables, on a committed case. */
+class PluginLayerTest {
+    private static ImagePlus chain() {
+        return StackFiles.open(new File(TestFiles.testData(), "chain3-dense.tif"));
+    }
+
+    @Test
+    void macroOptionsParseWithDefaultsAndAuto() {
+        PluginOptions o = PluginOptions.parse("method=both distance=L2 ransac_iterations=auto seed=7 label_stack");
+        assertEquals("both", o.method);
+        assertEquals("L2", o.options.histogramDistance());
+        assertEquals(5000, o.options.ransacMaxIterations());
+        assertEquals(7, o.options.seed());
+        assertTrue(o.labelStack);
+        assertEquals("feature", PluginOptions.parse("").method);
+        assertEquals("\"fast\" is not a valid method; use feature, linear, both.",
+                assertThrows(InputException.class, () -> PluginOptions.parse("method=fast")).getMessage());
+        assertEquals("\"big\" is not a number or auto for feature_radius.",
+                assertThrows(InputException.class, () -> PluginOptions.parse("feature_radius=big")).getMessage());
+    }
+
+    @Test
+    void keysAreTheFirstWordsOfTheLabelsAndUnique() {
+        java.util.Set<String> keys = new java.util.HashSet<>();
+        for (String[] f : PluginOptions.NUMBERS) {
+            assertTrue(keys.add(PluginOptions.key(f[0])), "duplicate key " + f[0]);
+        }
+        assertTrue(keys.contains("ransac_iterations"));
+    }
+
+    @Test
+    void overlayHasOneRoiGroupPerPartPerSliceInMatchingColours() {
+        ImagePlus imp = chain();
+        byte[] before = ((byte[]) imp.getStack().getPixels(1)).clone();
+        List<Segmentation> results = RigidPartsMacro.segment(imp, PluginOptions.parse("method=feature"),
+                ProgressListener.NONE);
+        Segmentation s = results.get(0);
+        Overlay overlay = PartOverlay.of(s);
+        Map<String, java.awt.Color> colour = new HashMap<>();
+        int points = 0, circles = 0;
+        for (Roi roi : overlay.toArray()) {
+            assertTrue(roi.getPosition() == 1 || roi.getPosition() == 2);
+            if (roi instanceof ImageRoi) {
+                points++;
+                String part = roi.getName().replaceAll(", slice \\d", "");
+                java.awt.Color c = colour.putIfAbsent(part, roi.getStrokeColor());
+                if (c != null) {
+                    assertEquals(c, roi.getStrokeColor(), "part colours differ between slices: " + part);
+                }
+            } else if (roi instanceof OvalRoi) {
+                circles++;
+            }
+        }
+        assertEquals(2 * s.parts().size(), points);
+        assertEquals(2 * s.joints().size(), circles);
+        assertArrayEquals(before, (byte[]) imp.getStack().getPixels(1), "the pixels must not change");
+    }
+
+    @Test
+    void bothMethodsFillTheTablesWithAMethodColumn() {
+        List<Segmentation> results = RigidPartsMacro.segment(chain(), PluginOptions.parse("method=both"),
+                ProgressListener.NONE);
+        assertEquals(2, results.size());
+        ResultsTable parts = new ResultsTable(), joints = new ResultsTable();
+        for (Segmentation s : results) {
+            ResultTables.addParts(parts, s);
+            ResultTables.addJoints(joints, s);
+        }
+        int expected = results.get(0).parts().size() + results.get(1).parts().size();
+        assertEquals(expected, parts.size());
+        assertEquals("feature", parts.getStringValue("Method", 0));
+        assertEquals("linear", parts.getStringValue("Method", parts.size() - 1));
+        assertEquals(results.get(0).joints().size() + results.get(1).joints().size(), joints.size());
+        // the 3-part chain: three parts and two joints by both methods
+        assertEquals(3, results.get(0).parts().size());
+        assertEquals(3, results.get(1).parts().size());
+    }
+
+    @Test
+    void moreThanTwoSlicesIsAClearError() {
+        ImagePlus one = new ImagePlus("one", new ij.process.ByteProcessor(5, 5));
+        assertEquals("The image has 1 slice; exactly 2 (one per pose) are needed.",
+                assertThrows(InputException.class, () -> SegmentRigidParts.twoSlices(one)).getMessage());
+    }
+}
