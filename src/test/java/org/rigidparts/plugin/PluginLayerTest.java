@@ -101,6 +101,20 @@ class PluginLayerTest {
     }
 
     @Test
+    void evaluationAgainstTheTruthBesideTheFile() {
+        ImagePlus imp = chain();
+        ResultsTable t = EvaluateAgainstGroundTruth.evaluate(imp, PluginOptions.parse("method=both"));
+        assertEquals(2, t.size());
+        assertEquals("feature", t.getStringValue("Method", 0));
+        assertEquals(1.0, t.getValue("Accuracy", 0), 1e-3);
+        assertEquals(3, t.getValue("Parts", 1), 0);
+        ImagePlus unsaved = new ImagePlus("unsaved", imp.getStack());
+        assertEquals("The image was not opened from a file, so its ground truth cannot be found.",
+                assertThrows(InputException.class,
+                        () -> EvaluateAgainstGroundTruth.evaluate(unsaved, PluginOptions.parse(""))).getMessage());
+    }
+
+    @Test
     void moreThanTwoSlicesIsAClearError() {
         ImagePlus one = new ImagePlus("one", new ij.process.ByteProcessor(5, 5));
         assertEquals("The image has 1 slice; exactly 2 (one per pose) are needed.",
