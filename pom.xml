@@ -40,6 +40,13 @@
       <version>${commons-math3.version}</version>
     </dependency>
     <dependency>
+      <!-- a patched, headless ImageJ 1.x for the plugin tests (Fiji's own headless mode) -->
+      <groupId>net.imagej</groupId>
+      <artifactId>ij1-patcher</artifactId>
+      <version>1.2.6</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
       <groupId>org.junit.jupiter</groupId>
       <artifactId>junit-jupiter</artifactId>
       <version>${junit.version}</version>
@@ -79,6 +86,8 @@
         <artifactId>maven-surefire-plugin</artifactId>
         <version>3.5.2</version>
         <configuration>
+          <!-- the ImageJ patcher of the headless plugin tests defines patched classes by reflection -->
+          <argLine>--add-opens java.base/java.lang=ALL-UNNAMED</argLine>
           <systemPropertyVariables>
             <java.awt.headless>true</java.awt.headless>
             <rigidparts.shared>${project.basedir}/../shared</rigidparts.shared>

@@ -3,6 +3,7 @@ package org.rigidparts.plugin;
 import ij.IJ;
 import ij.ImagePlus;
 import ij.ImageStack;
+import ij.Macro;
 import ij.WindowManager;
 import ij.gui.GenericDialog;
 import ij.plugin.PlugIn;
@@ -17,7 +18,7 @@ public class SegmentRigidParts implements PlugIn {
     public void run(String arg) {
         ImagePlus imp = WindowManager.getCurrentImage();
         if (imp == null) {
-            IJ.error("Rigid Parts", "No image is open.");
+            fail("No image is open.");
             return;
         }
         try {
@@ -38,10 +39,18 @@ public class SegmentRigidParts implements PlugIn {
             IJ.showProgress(1.0);
             IJ.showStatus("Rigid Parts: done");
         } catch (InputException e) {
-            IJ.error("Rigid Parts", e.getMessage());
+            fail(e.getMessage());
         } catch (CancelledException e) {
             IJ.showProgress(1.0);
             IJ.showStatus("Rigid Parts: cancelled");
+        }
+    }
+
+    /** One sentence for the user; in a macro it also stops the macro. */
+    static void fail(String message) {
+        IJ.error("Rigid Parts", message);
+        if (Macro.getOptions() != null) {
+            Macro.abort();
         }
     }
 
