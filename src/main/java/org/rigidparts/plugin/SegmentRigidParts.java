@@ -43,6 +43,11 @@ public class SegmentRigidParts implements PlugIn {
         } catch (CancelledException e) {
             IJ.showProgress(1.0);
             IJ.showStatus("Rigid Parts: cancelled");
+        } catch (OutOfMemoryError e) {
+            fail("The image is too large for the memory ImageJ has; give it more in Edit > Options > Memory.");
+        } catch (RuntimeException e) {
+            // a bug of ours: say so in one line rather than show a stack trace
+            fail("Rigid Parts failed unexpectedly (" + e + "); please report it with the image.");
         }
     }
 
