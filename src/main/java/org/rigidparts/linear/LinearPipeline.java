@@ -31,13 +31,19 @@ public final class LinearPipeline {
 
     public static Segmentation run(PointSet pose1, PointSet pose2, SegmentationOptions options,
             ProgressListener progress) {
+        return analyse(pose1, pose2, options, progress).segmentation();
+    }
+
+    /** The segmentation and the sub clusters (leaves of the cluster tree) it was merged from. */
+    public static LinearResult analyse(PointSet pose1, PointSet pose2, SegmentationOptions options,
+            ProgressListener progress) {
         StageTimer timer = new StageTimer(progress);
         timer.begin("Removing noise", 0.0);
         PreparedPair prepared = PreparedPair.prepare(pose1, pose2, options);
         return run(prepared, options, progress, timer);
     }
 
-    static Segmentation run(PreparedPair prepared, SegmentationOptions options, ProgressListener progress,
+    static LinearResult run(PreparedPair prepared, SegmentationOptions options, ProgressListener progress,
             StageTimer timer) {
         double r = prepared.resolution();
         PointSet o1 = prepared.object(1);
@@ -77,10 +83,20 @@ public final class LinearPipeline {
             motions[p.id()] = p.transform();
         }
         List<Joint> found = joints.estimate(o1, l1, o2, l2, parts.size(), motions);
+        int[] leaf1 = new int[o1.size()], leaf2 = new int[o2.size()];
+        for (int k = 0; k < leaves.size(); k++) {
+            for (int i : leaves.get(k).pose1) {
+                leaf1[i] = k + 1;
+            }
+            for (int i : leaves.get(k).pose2) {
+                leaf2[i] = k + 1;
+            }
+        }
         timer.end();
         progress.progress("Done", 1.0);
-        return new Segmentation(NAME, prepared.input(1), prepared.input(2), prepared.inputLabels(1, l1),
+        Segmentation s = new Segmentation(NAME, prepared.input(1), prepared.input(2), prepared.inputLabels(1, l1),
                 prepared.inputLabels(2, l2), parts, found, r, prepared.scale(), timer.millis());
+        return new LinearResult(s, prepared.inputLabels(1, leaf1), prepared.inputLabels(2, leaf2));
     }
 
     private static int[] all(int n) {

@@ -35,12 +35,15 @@ public final class PluginOptions {
     final SegmentationOptions options;
     final boolean labelStack;
     final boolean tables;
+    final boolean debug;
 
-    private PluginOptions(String method, SegmentationOptions options, boolean labelStack, boolean tables) {
+    private PluginOptions(String method, SegmentationOptions options, boolean labelStack, boolean tables,
+            boolean debug) {
         this.method = method;
         this.options = options;
         this.labelStack = labelStack;
         this.tables = tables;
+        this.debug = debug;
     }
 
     static String key(String label) {
@@ -59,6 +62,8 @@ public final class PluginOptions {
         }
         gd.addCheckbox("Label_stack", false);
         gd.addCheckbox("Results_tables", true);
+        gd.addCheckbox("Debug_overlays (feature: matches and RANSAC inliers; linear: axes and sub clusters)",
+                false);
         gd.addMessage("'auto' derives a value from the resolution; see docs/parameters.md.");
     }
 
@@ -77,6 +82,9 @@ public final class PluginOptions {
         }
         if (gd.getNextBoolean()) {
             b.append(" results_tables");
+        }
+        if (gd.getNextBoolean()) {
+            b.append(" debug_overlays");
         }
         return b.toString();
     }
@@ -118,7 +126,7 @@ public final class PluginOptions {
         }
         boolean label = o.contains("label_stack ");
         boolean tables = macroOptions == null || o.contains("results_tables ");
-        return new PluginOptions(method, b.build(), label, tables);
+        return new PluginOptions(method, b.build(), label, tables, o.contains("debug_overlays "));
     }
 
     private static String choice(String o, String key, String[] allowed) {

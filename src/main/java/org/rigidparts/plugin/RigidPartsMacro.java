@@ -9,12 +9,14 @@ import ij.measure.ResultsTable;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.rigidparts.Method;
-import org.rigidparts.RigidParts;
 import org.rigidparts.core.InputException;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.Segmentation;
+import org.rigidparts.feature.FeaturePipeline;
+import org.rigidparts.feature.FeatureResult;
+import org.rigidparts.linear.LinearPipeline;
+import org.rigidparts.linear.LinearResult;
 import org.rigidparts.imagej.ImagePoints;
 import org.rigidparts.imagej.StackFiles;
 
@@ -33,15 +35,35 @@ public final class RigidPartsMacro {
      * linear one. Never changes the image.
      */
     public static List<Segmentation> segment(ImagePlus imp, PluginOptions o, ProgressListener progress) {
+        return segmentations(analyse(imp, o, progress));
+    }
+
+    /** As {@link #segment}, with what each pipeline saw: a FeatureResult or a LinearResult per method. */
+    static List<Object> analyse(ImagePlus imp, PluginOptions o, ProgressListener progress) {
         PointSet[] poses = ImagePoints.fromStack(imp);
-        List<Segmentation> out = new ArrayList<>();
+        List<Object> out = new ArrayList<>();
         if (!o.method.equals("linear")) {
-            out.add(RigidParts.segment(poses[0], poses[1], Method.FEATURE, o.options, progress));
+            out.add(FeaturePipeline.analyse(poses[0], poses[1], o.options, progress));
         }
         if (!o.method.equals("feature")) {
-            out.add(RigidParts.segment(poses[0], poses[1], Method.LINEAR, o.options, progress));
+            out.add(LinearPipeline.analyse(poses[0], poses[1], o.options, progress));
         }
         return out;
+    }
+
+    /** The overlay of one result, with the debug overlays when asked for. */
+    static Overlay overlay(Object result, PluginOptions o) {
+        Segmentation s = result instanceof FeatureResult ? ((FeatureResult) result).segmentation()
+                : ((LinearResult) result).segmentation();
+        Overlay overlay = PartOverlay.of(s);
+        if (o.debug) {
+            if (result instanceof FeatureResult) {
+                DebugOverlay.addFeature(overlay, (FeatureResult) result);
+            } else {
+                DebugOverlay.addLinear(overlay, (LinearResult) result);
+            }
+        }
+        return overlay;
     }
 
     /** For macro {@code call()}: segments the current image and shows the results; returns a summary. */
@@ -52,9 +74,9 @@ public final class RigidPartsMacro {
                 throw new InputException("No image is open.");
             }
             PluginOptions o = PluginOptions.parse(options);
-            List<Segmentation> results = segment(imp, o, IjProgress.INSTANCE);
+            List<Object> results = analyse(imp, o, IjProgress.INSTANCE);
             show(imp, results, o);
-            return summary(imp, results);
+            return summary(imp, segmentations(results));
         } catch (InputException e) {
             // a message that stops the macro, as IJ.error does in the GUI
             IJ.error("Rigid Parts", e.getMessage());
@@ -63,12 +85,13 @@ public final class RigidPartsMacro {
     }
 
     /** Overlays on the image (the first result) and on a copy per further result; tables; log; label stacks. */
-    static void show(ImagePlus imp, List<Segmentation> results, PluginOptions o) {
+    static void show(ImagePlus imp, List<Object> results, PluginOptions o) {
         ResultsTable parts = new ResultsTable();
         ResultsTable joints = new ResultsTable();
+        List<Segmentation> segs = segmentations(results);
         for (int k = 0; k < results.size(); k++) {
-            Segmentation s = results.get(k);
-            Overlay overlay = PartOverlay.of(s);
+            Segmentation s = segs.get(k);
+            Overlay overlay = overlay(results.get(k), o);
             if (k == 0) {
                 imp.setOverlay(overlay);
             } else {
@@ -94,6 +117,15 @@ public final class RigidPartsMacro {
             parts.show(ResultTables.PARTS_TITLE);
             joints.show(ResultTables.JOINTS_TITLE);
         }
+    }
+
+    private static List<Segmentation> segmentations(List<Object> results) {
+        List<Segmentation> out = new ArrayList<>();
+        for (Object r : results) {
+            out.add(r instanceof FeatureResult ? ((FeatureResult) r).segmentation()
+                    : ((LinearResult) r).segmentation());
+        }
+        return out;
     }
 
     private static ImageStack copy(ImageStack s) {

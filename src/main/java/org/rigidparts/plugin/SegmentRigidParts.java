@@ -10,7 +10,6 @@ import ij.plugin.PlugIn;
 import java.util.List;
 import org.rigidparts.core.CancelledException;
 import org.rigidparts.core.InputException;
-import org.rigidparts.core.Segmentation;
 
 /** Plugins > Rigid Parts > Segment Rigid Parts...: the dialog over {@link RigidPartsMacro}. */
 public class SegmentRigidParts implements PlugIn {
@@ -34,7 +33,7 @@ public class SegmentRigidParts implements PlugIn {
             }
             PluginOptions o = PluginOptions.parse(PluginOptions.read(gd));
             IJ.resetEscape();
-            List<Segmentation> results = RigidPartsMacro.segment(pair, o, IjProgress.INSTANCE);
+            List<Object> results = RigidPartsMacro.analyse(pair, o, IjProgress.INSTANCE);
             RigidPartsMacro.show(pair, results, o);
             IJ.showProgress(1.0);
             IJ.showStatus("Rigid Parts: done");

@@ -115,6 +115,26 @@ class PluginLayerTest {
     }
 
     @Test
+    void debugOverlaysShowMatchesAxesAndSubClusters() {
+        PluginOptions o = PluginOptions.parse("method=both debug_overlays");
+        List<Object> results = RigidPartsMacro.analyse(chain(), o, ProgressListener.NONE);
+        java.util.Set<String> names = new java.util.HashSet<>();
+        for (Object r : results) {
+            for (Roi roi : RigidPartsMacro.overlay(r, o).toArray()) {
+                names.add(roi.getName().replaceAll(" \\d+, slice \\d", "").replaceAll(", slice \\d", ""));
+            }
+        }
+        assertTrue(names.contains("feature matches"), names.toString());
+        assertTrue(names.contains("RANSAC inliers"), names.toString());
+        assertTrue(names.contains("linear axis part"), names.toString());
+        assertTrue(names.contains("linear sub cluster"), names.toString());
+        // without the option: parts and joints only
+        for (Roi roi : RigidPartsMacro.overlay(results.get(1), PluginOptions.parse("method=both")).toArray()) {
+            assertTrue(roi.getName().contains("part") || roi.getName().contains("joint"), roi.getName());
+        }
+    }
+
+    @Test
     void moreThanTwoSlicesIsAClearError() {
         ImagePlus one = new ImagePlus("one", new ij.process.ByteProcessor(5, 5));
         assertEquals("The image has 1 slice; exactly 2 (one per pose) are needed.",
