@@ -40,7 +40,8 @@ class ThesisDataTest {
         assertEquals(14, linearStacks().count());
     }
 
-    @ParameterizedTest(name = "{0}")
+    // without ../shared the source is empty; thesisDataIsPresentOrSkipped says why
+    @ParameterizedTest(name = "{0}", allowZeroInvocations = true)
     @MethodSource("linearStacks")
     void linearStackLoadsAndRuns(File f) {
         PointSet[] p = ImagePoints.fromStack(StackFiles.open(f));
