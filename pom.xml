@@ -89,7 +89,6 @@
           <!-- the ImageJ patcher of the headless plugin tests defines patched classes by reflection -->
           <argLine>--add-opens java.base/java.lang=ALL-UNNAMED</argLine>
           <systemPropertyVariables>
-            <java.awt.headless>true</java.awt.headless>
             <rigidparts.shared>${project.basedir}/../shared</rigidparts.shared>
           </systemPropertyVariables>
         </configuration>
