@@ -8,6 +8,7 @@ import ij.ImagePlus;
 import ij.Macro;
 import ij.WindowManager;
 import ij.gui.Roi;
+import ij.measure.ResultsTable;
 import ij.plugin.frame.Recorder;
 import java.awt.GraphicsEnvironment;
 import java.io.File;
@@ -68,5 +69,11 @@ class RecorderReplayTest {
         runRecorded(second, recorded.trim());
         assertEquals(describe(first), describe(second), "the replay drew a different overlay");
         assertTrue(describe(first).contains("linear part 1"));
+        // the tables, as a user finds them by name: the 2-part chain has 2 parts and 1 joint
+        ResultsTable parts = ResultsTable.getResultsTable(ResultTables.PARTS_TITLE);
+        ResultsTable joints = ResultsTable.getResultsTable(ResultTables.JOINTS_TITLE);
+        assertEquals(2, parts.size());
+        assertEquals("linear", parts.getStringValue("Method", 0));
+        assertEquals(1, joints.size());
     }
 }
