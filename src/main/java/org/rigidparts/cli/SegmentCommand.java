@@ -13,6 +13,7 @@ import org.rigidparts.core.InputException;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.imagej.CaseFiles;
 import org.rigidparts.imagej.ImagePoints;
 import org.rigidparts.imagej.Sample;
 import org.rigidparts.imagej.StackFiles;
@@ -54,7 +55,7 @@ final class SegmentCommand extends Command {
                 failures++;
                 continue;
             }
-            failures += segmentOne(path, stem(f), imp, method, options, outDir, verbose, debug) ? 0 : 1;
+            failures += segmentOne(path, CaseFiles.stem(f), imp, method, options, outDir, verbose, debug) ? 0 : 1;
         }
         return failures == 0 ? 0 : 1;
     }
@@ -103,11 +104,5 @@ final class SegmentCommand extends Command {
         CsvTables.writeParts(new File(outDir, stem + "-parts.csv"), s);
         CsvTables.writeJoints(new File(outDir, stem + "-joints.csv"), s.joints());
         OverlayPicture.write(s, width, height, new File(outDir, stem + "-overlay.png"));
-    }
-
-    static String stem(File f) {
-        String n = f.getName();
-        int dot = n.lastIndexOf('.');
-        return dot > 0 ? n.substring(0, dot) : n;
     }
 }

@@ -82,7 +82,8 @@ public final class PreparedPair {
         return Math.max(gyration(object1), gyration(object2));
     }
 
-    static double gyration(PointSet p) {
+    /** Radius of gyration: the RMS distance of the points from their centroid, px; 0 for no points. */
+    public static double gyration(PointSet p) {
         Moments m = Moments.of(p);
         double s = 0;
         for (int i = 0; i < p.size(); i++) {

@@ -103,7 +103,7 @@ public final class FeaturePipeline {
         List<Joint> out = new ArrayList<>();
         for (DetectedPart p : detected) {
             if (p.parent > 0) {
-                out.add(place(out.size() + 1, p.parent, p.id, p.joint, motions, o1, p, detected));
+                out.add(place(out.size() + 1, p.parent, p.id, p.joint, motions, o1, p));
             }
         }
         for (DetectedPart p : detected) {
@@ -118,7 +118,7 @@ public final class FeaturePipeline {
                 double[] c2 = touch(o2, p.members2, q.members2, adjacency);
                 if (c1 != null && c2 != null) {
                     out.add(place(out.size() + 1, q.id, p.id, new double[] {c1[0], c1[1], c2[0], c2[1]}, motions, o1,
-                            p, detected));
+                            p));
                 }
             }
         }
@@ -126,8 +126,8 @@ public final class FeaturePipeline {
     }
 
     private static Joint place(int id, int parent, int child, double[] est, RigidTransform[] motions, PointSet o1,
-            DetectedPart childPart, List<DetectedPart> detected) {
-        double reach = gyration(o1.subset(childPart.members1));
+            DetectedPart childPart) {
+        double reach = PreparedPair.gyration(o1.subset(childPart.members1));
         double[] pivot = JointEstimator.pivot(motions[parent], motions[child], new double[] {est[0], est[1]}, reach);
         if (pivot != null) {
             return new Joint(id, parent, child, pivot[0], pivot[1], motions[child].applyX(pivot[0], pivot[1]),
@@ -139,20 +139,5 @@ public final class FeaturePipeline {
     private static double[] touch(PointSet o, int[] a, int[] b, double radius) {
         PointSet pb = o.subset(b);
         return ContactJoint.estimate(o.subset(a), pb, new GridIndex(pb, Math.max(1.0, radius)), radius);
-    }
-
-    private static double gyration(PointSet p) {
-        double cx = 0, cy = 0;
-        for (int i = 0; i < p.size(); i++) {
-            cx += p.x(i);
-            cy += p.y(i);
-        }
-        cx /= p.size();
-        cy /= p.size();
-        double s = 0;
-        for (int i = 0; i < p.size(); i++) {
-            s += (p.x(i) - cx) * (p.x(i) - cx) + (p.y(i) - cy) * (p.y(i) - cy);
-        }
-        return Math.sqrt(s / p.size());
     }
 }

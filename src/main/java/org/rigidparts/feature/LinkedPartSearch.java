@@ -129,7 +129,7 @@ final class LinkedPartSearch {
         for (int k = 0; k < keep.length; k++) {
             members[k] = s.members[keep[k]];
         }
-        return new Subset(s.points.subset(keep), members, s.index.cellSize(), true);
+        return Subset.ofPoints(s.points.subset(keep), members, s.index.cellSize());
     }
 
     /** Thesis eq. 4.13 about the joint estimate, squared as in eq. 4.14; all 1 if none would count. */

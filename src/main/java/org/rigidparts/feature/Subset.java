@@ -10,11 +10,15 @@ final class Subset {
     final PointSet points;
     final GridIndex index;
 
-    /** A subset whose points are already extracted. */
-    Subset(PointSet points, int[] members, double cellSize, boolean extracted) {
+    private Subset(int[] members, PointSet points, double cellSize) {
         this.members = members;
         this.points = points;
         this.index = new GridIndex(points, Math.max(1.0, cellSize));
+    }
+
+    /** A subset whose points are already extracted: {@code points} are those of {@code members}. */
+    static Subset ofPoints(PointSet points, int[] members, double cellSize) {
+        return new Subset(members, points, cellSize);
     }
 
     Subset(PointSet object, int[] members, double cellSize) {
