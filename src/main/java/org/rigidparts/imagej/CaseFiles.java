@@ -119,8 +119,8 @@ public final class CaseFiles {
         for (int i = 0; i < t2.length; i++) {
             t2[i] = r2.truth(i);
         }
-        StackFiles.save(StackFiles.hullStack(name, c.width(), c.height(), p1, p2), new File(dir, name + ".tif"));
-        StackFiles.save(StackFiles.labelStack(name + "-truth", c.width(), c.height(), p1, p2, t1, t2),
+        StackFiles.saveCompressed(StackFiles.hullStack(name, c.width(), c.height(), p1, p2), new File(dir, name + ".tif"));
+        StackFiles.saveCompressed(StackFiles.labelStack(name + "-truth", c.width(), c.height(), p1, p2, t1, t2),
                 new File(dir, name + "-truth.tif"));
         CsvTables.writeTrueJoints(new File(dir, name + "-truth.csv"), trueJoints(c));
     }

@@ -125,6 +125,27 @@ public final class StackFiles {
         return out;
     }
 
+    /**
+     * Saves an 8- or 16-bit stack as a deflate-compressed TIFF that ImageJ
+     * opens as a stack; used for the committed test data.
+     */
+    public static void saveCompressed(ImagePlus imp, File file) throws IOException {
+        int bits = imp.getBitDepth();
+        if (bits != 8 && bits != 16) {
+            throw new IOException("only 8- and 16-bit stacks can be saved compressed");
+        }
+        java.util.List<int[]> pages = new java.util.ArrayList<>();
+        for (int s = 1; s <= imp.getStackSize(); s++) {
+            ij.process.ImageProcessor ip = imp.getStack().getProcessor(s);
+            int[] page = new int[ip.getPixelCount()];
+            for (int i = 0; i < page.length; i++) {
+                page[i] = ip.get(i);
+            }
+            pages.add(page);
+        }
+        org.rigidparts.io.DeflateTiff.write(file, imp.getWidth(), imp.getHeight(), bits, pages);
+    }
+
     public static void save(ImagePlus imp, File file) throws IOException {
         File dir = file.getAbsoluteFile().getParentFile();
         if (dir != null && !dir.isDirectory() && !dir.mkdirs()) {
