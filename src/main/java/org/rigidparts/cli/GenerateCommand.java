@@ -6,13 +6,19 @@ import java.io.PrintStream;
 import java.util.Arrays;
 import java.util.Collections;
 import java.util.HashSet;
+import java.util.List;
+import org.rigidparts.generate.BenchmarkCatalog;
 import org.rigidparts.generate.CaseGenerator;
 import org.rigidparts.generate.CaseSpec;
 import org.rigidparts.generate.Catalog;
 import org.rigidparts.generate.GeneratedCase;
 import org.rigidparts.imagej.CaseFiles;
 
-/** {@code generate}: draws every case of the {@link Catalog} with its ground truth. */
+/**
+ * {@code generate}: draws every case of the {@link Catalog} into the output
+ * folder and every case of the {@link BenchmarkCatalog} into its
+ * {@code bench} sub-folder, each with its ground truth.
+ */
 final class GenerateCommand extends Command {
     GenerateCommand(PrintStream out, PrintStream err) {
         super(out, err);
@@ -22,7 +28,16 @@ final class GenerateCommand extends Command {
     int execute(String[] argv) {
         Args a = Args.parse(argv, 1, new HashSet<>(Arrays.asList("out")), Collections.<String>emptySet());
         File dir = new File(a.get("out", "test-data"));
-        for (CaseSpec spec : Catalog.testData()) {
+        int status = write(Catalog.testData(), dir);
+        return status != 0 ? status : write(BenchmarkCatalog.cases(), new File(dir, "bench"));
+    }
+
+    private int write(List<CaseSpec> specs, File dir) {
+        if (!dir.isDirectory() && !dir.mkdirs()) {
+            err.println("rigid-parts: cannot create the folder " + dir);
+            return 1;
+        }
+        for (CaseSpec spec : specs) {
             GeneratedCase c = CaseGenerator.generate(spec);
             try {
                 CaseFiles.write(c, dir);

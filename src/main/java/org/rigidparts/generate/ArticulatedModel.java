@@ -20,6 +20,9 @@ public final class ArticulatedModel {
         final double restAngle;
         final double discRadius;
         final List<Ellipse> shapes;
+        /** Range of the joint angle, degrees from rest, that keeps the object plausible. */
+        double minDegrees = -100;
+        double maxDegrees = 100;
 
         PartSpec(String name, int parent, double jointX, double jointY, double restAngle, double discRadius,
                 List<Ellipse> shapes) {
@@ -38,6 +41,10 @@ public final class ArticulatedModel {
 
         public int parent() {
             return parent;
+        }
+
+        public double discRadius() {
+            return discRadius;
         }
     }
 
@@ -69,8 +76,11 @@ public final class ArticulatedModel {
             for (Ellipse e : p.shapes) {
                 shapes.add(e.scaled(s));
             }
-            out.add(new PartSpec(p.name, p.parent, p.jointX * s, p.jointY * s, p.restAngle, p.discRadius * s,
-                    shapes));
+            PartSpec q = new PartSpec(p.name, p.parent, p.jointX * s, p.jointY * s, p.restAngle, p.discRadius * s,
+                    shapes);
+            q.minDegrees = p.minDegrees;
+            q.maxDegrees = p.maxDegrees;
+            out.add(q);
         }
         return new ArticulatedModel(name, out);
     }
@@ -105,6 +115,13 @@ public final class ArticulatedModel {
             parts.add(new PartSpec(partName, parent, jx, jy, StrictMath.toRadians(restDegrees), discRadius,
                     java.util.Arrays.asList(shapes)));
             return parts.size() - 1;
+        }
+
+        /** Limits the joint angle of {@code part}, in degrees from its rest angle. */
+        public Builder limits(int part, double minDegrees, double maxDegrees) {
+            parts.get(part).minDegrees = minDegrees;
+            parts.get(part).maxDegrees = maxDegrees;
+            return this;
         }
 
         public ArticulatedModel build() {

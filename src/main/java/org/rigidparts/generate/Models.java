@@ -38,6 +38,7 @@ public final class Models {
         double jx = 80;
         for (int i = 2; i <= n; i++) {
             prev = b.child("link " + i, prev, jx, 0, 0, 14, new Ellipse(72, 0, 62, 22, 0));
+            b.limits(prev, -150, 150); // a link may fold back onto the one before
             jx = 146;
         }
         return b.build();
@@ -53,6 +54,57 @@ public final class Models {
         int lower = b.child("lower arm", base, 0, -42, -90, 12, new Ellipse(70, 0, 62, 9, 0));
         int upper = b.child("upper arm", lower, 138, 0, 60, 11, new Ellipse(62, 0, 54, 8, 0));
         b.child("shade", upper, 126, 0, 50, 12, new Ellipse(44, 0, 40, 28, 0), new Ellipse(20, 0, 16, 34, 0));
+        return b.build();
+    }
+
+    /**
+     * A star: an oval body with five limbs of different lengths at irregular
+     * angles, so that no turn of the body maps the star onto itself. Six
+     * parts, five joints, all on the body.
+     */
+    public static ArticulatedModel star() {
+        ArticulatedModel.Builder b = new ArticulatedModel.Builder("star");
+        int body = b.root("body", new Ellipse(0, 0, 52, 40, 0));
+        double[] angles = {0, 80, 150, 215, 290};
+        double[] lengths = {44, 54, 36, 58, 46};
+        for (int k = 0; k < angles.length; k++) {
+            double a = StrictMath.toRadians(angles[k]);
+            double rx = 48 * StrictMath.cos(a), ry = 36 * StrictMath.sin(a);
+            b.child("limb " + (k + 1), body, rx, ry, angles[k], 12, new Ellipse(lengths[k], 0, lengths[k] - 4, 12, 0));
+        }
+        return b.build();
+    }
+
+    /**
+     * Scissors: two blades with handles that cross at one pivot, so the parts
+     * overlap in the image around the joint. The second blade opens by its
+     * joint angle plus 25 degrees; its limits keep the scissors between almost
+     * shut and wide open.
+     */
+    public static ArticulatedModel scissors() {
+        ArticulatedModel.Builder b = new ArticulatedModel.Builder("scissors");
+        b.root("blade 1", new Ellipse(46, 0, 80, 8, 0), new Ellipse(-62, 0, 26, 15, 0));
+        int second = b.child("blade 2", 0, 0, 0, 25, 7, new Ellipse(46, 0, 80, 8, 0),
+                new Ellipse(-62, 0, 26, 15, 0));
+        b.limits(second, -13, 75);
+        return b.build();
+    }
+
+    /**
+     * A four-legged animal seen from the side: body, head, and four legs of
+     * two segments each (upper leg, lower leg with a hoof). Ten parts.
+     */
+    public static ArticulatedModel animal() {
+        ArticulatedModel.Builder b = new ArticulatedModel.Builder("animal");
+        int body = b.root("body", new Ellipse(0, 0, 100, 36, 0));
+        int head = b.child("head", body, 96, -22, -35, 12, new Ellipse(34, 0, 32, 18, 0));
+        b.limits(head, -50, 50);
+        double[] hips = {70, 34, -44, -80};
+        for (int k = 0; k < hips.length; k++) {
+            int upper = b.child("upper leg " + (k + 1), body, hips[k], 26, 90, 12, new Ellipse(30, 0, 30, 11, 0));
+            b.child("lower leg " + (k + 1), upper, 62, 0, 0, 10, new Ellipse(28, 0, 28, 8, 0),
+                    new Ellipse(56, 4, 8, 10, 0));
+        }
         return b.build();
     }
 }

@@ -7,6 +7,7 @@ import java.io.File;
 import java.util.List;
 import java.util.stream.Stream;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.rigidparts.TestFiles;
 import org.rigidparts.eval.TrueJoint;
@@ -14,15 +15,17 @@ import org.rigidparts.imagej.CaseFiles;
 
 /** The generator still draws exactly the committed test data (remake it with "generate" if this fails on purpose). */
 class TestDataReproducedTest {
-    static Stream<CaseSpec> specs() {
-        return Catalog.testData().stream();
+    static Stream<Arguments> specs() {
+        File bench = new File(TestFiles.testData(), "bench");
+        return Stream.concat(Catalog.testData().stream().map(s -> Arguments.of(s.name(), s, TestFiles.testData())),
+                BenchmarkCatalog.cases().stream().map(s -> Arguments.of("bench/" + s.name(), s, bench)));
     }
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("specs")
-    void committedCaseMatchesTheGenerator(CaseSpec spec) {
+    void committedCaseMatchesTheGenerator(String name, CaseSpec spec, File dir) {
         GeneratedCase g = CaseGenerator.generate(spec);
-        File hull = new File(TestFiles.testData(), spec.name() + ".tif");
+        File hull = new File(dir, spec.name() + ".tif");
         assertTrue(hull.isFile(), "missing " + hull);
         CaseFiles c = CaseFiles.read(hull);
         assertEquals(g.width(), c.width());
