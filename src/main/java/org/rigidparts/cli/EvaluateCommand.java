@@ -8,6 +8,10 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
 import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import org.rigidparts.Method;
 import org.rigidparts.core.InputException;
 import org.rigidparts.core.Joint;
@@ -28,7 +32,7 @@ final class EvaluateCommand extends Command {
 
     @Override
     int execute(String[] argv) {
-        Args a = Args.parse(argv, 1, OptionFlags.with("method", "csv", "labels", "joints"),
+        Args a = Args.parse(argv, 1, OptionFlags.with("method", "csv", "labels", "joints", "threads"),
                 Collections.singleton("markdown"));
         if (a.positional.isEmpty()) {
             throw new Args.UsageException("evaluate needs a case file or a folder of cases.");
@@ -46,14 +50,42 @@ final class EvaluateCommand extends Command {
             Method method = Method.parse(a.get("method", "feature"));
             methodName = method.key();
             SegmentationOptions options = OptionFlags.parse(a);
+            int threads = threads(a);
+            // Files are read one after the other (ImageJ's readers share state), the cases are
+            // segmented in parallel; scores keep the input order, so output does not depend on threads.
+            List<CaseFiles> cases = new ArrayList<>();
             for (File f : expand(a.positional)) {
                 try {
-                    CaseFiles c = CaseFiles.read(f);
-                    scores.add(Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), method, options));
+                    cases.add(CaseFiles.read(f));
                 } catch (InputException e) {
                     err.println("rigid-parts: " + f + ": " + e.getMessage());
                     failures++;
                 }
+            }
+            ExecutorService pool = Executors.newFixedThreadPool(threads);
+            try {
+                List<Future<Score>> pending = new ArrayList<>();
+                for (CaseFiles c : cases) {
+                    pending.add(pool.submit(() -> Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(),
+                            method, options)));
+                }
+                for (int k = 0; k < pending.size(); k++) {
+                    try {
+                        scores.add(pending.get(k).get());
+                    } catch (ExecutionException e) {
+                        Throwable cause = e.getCause();
+                        if (!(cause instanceof InputException)) {
+                            throw new IllegalStateException(cause);
+                        }
+                        err.println("rigid-parts: " + cases.get(k).name() + ": " + cause.getMessage());
+                        failures++;
+                    } catch (InterruptedException e) {
+                        Thread.currentThread().interrupt();
+                        throw new IllegalStateException("interrupted", e);
+                    }
+                }
+            } finally {
+                pool.shutdownNow();
             }
         }
         out.print(a.has("markdown") ? Benchmark.markdown(methodName, scores) : Benchmark.table(methodName, scores));
@@ -66,6 +98,22 @@ final class EvaluateCommand extends Command {
             }
         }
         return failures == 0 ? 0 : 1;
+    }
+
+    /** {@code --threads N}, default: one per core. */
+    static int threads(Args a) {
+        if (!a.options.containsKey("threads")) {
+            return Math.max(1, Runtime.getRuntime().availableProcessors());
+        }
+        try {
+            int n = Integer.parseInt(a.get("threads", ""));
+            if (n >= 1) {
+                return n;
+            }
+        } catch (NumberFormatException e) {
+            // reported below
+        }
+        throw new Args.UsageException("--threads needs a whole number of at least 1.");
     }
 
     private static List<File> expand(List<String> paths) {

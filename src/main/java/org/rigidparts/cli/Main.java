@@ -19,7 +19,7 @@ public final class Main {
             "            prints the parameters and the time of each stage, --debug (feature) writes",
             "            <stem>-matches.png (correspondences, RANSAC inliers) and <stem>-aligned.png.",
             "  evaluate  score segmentations against ground truth (<name>-truth.tif and -truth.csv)",
-            "            [--method feature|linear] [--csv FILE] [--markdown] [PARAMETERS] CASE_OR_FOLDER...",
+            "            [--method feature|linear] [--csv FILE] [--markdown] [--threads N] [PARAMETERS] CASE_OR_FOLDER...",
             "                runs the method on each case and scores it;",
             "            --labels LABELS.tif [--joints JOINTS.csv] CASE.tif",
             "                scores an existing label stack.",

@@ -13,7 +13,7 @@ final class OptionFlags {
             "joint-neighbours", "adjacency-radius", "normal-neighbours", "normal-radius", "feature-neighbours",
             "feature-radius", "layout", "bins", "distance", "unique", "orient-normals", "ransac-overlap",
             "ransac-confidence", "ransac-iterations", "joint-overlap", "min-weight", "rotation", "min-part",
-            "largest-only", "erode", "thesis"));
+            "largest-only", "erode", "refine", "patches", "thesis"));
 
     static final String HELP = String.join("\n",
             "Parameters (see docs/parameters.md; distances in px, 'auto' derives them from the resolution):",
@@ -49,7 +49,12 @@ final class OptionFlags {
             "  --largest-only true|false  keep only the largest overlapping cluster, as the thesis (default false)",
             "  --erode true|false       leave a new part's points next to the rest of its cluster unassigned",
             "                           (default true)",
-            "  --thesis true            the thesis's own choices: largest cluster, no erosion, greedy rotation");
+            "  --refine true|false      relabel every point by the motion that explains it best, refit and",
+            "                           merge parts at the end (default true)",
+            "  --patches true|false     add motion hypotheses from aligned hull patches to RANSAC's",
+            "                           (default true)",
+            "  --thesis true            the thesis's own choices: largest cluster, no erosion, greedy rotation,",
+            "                           no patch hypotheses, no refinement");
 
     private OptionFlags() {
     }
@@ -150,6 +155,12 @@ final class OptionFlags {
             }
             if (a.options.containsKey("erode")) {
                 b.erodeOverlaps(bool(a, "erode"));
+            }
+            if (a.options.containsKey("refine")) {
+                b.refine(bool(a, "refine"));
+            }
+            if (a.options.containsKey("patches")) {
+                b.patchHypotheses(bool(a, "patches"));
             }
         } catch (IllegalArgumentException e) {
             throw new Args.UsageException(capitalize(e.getMessage()) + ".");

@@ -85,8 +85,8 @@ final class SegmentCommand extends Command {
                 DebugPictures.write(fr, imp.getWidth(), imp.getHeight(), new File(outDir, stem + "-matches.png"),
                         new File(outDir, stem + "-aligned.png"));
             }
-            out.printf(Locale.ROOT, "%s: %d parts, %d joints, %d ms -> %s%n", label, s.parts().size(),
-                    s.joints().size(), ms, new File(outDir, stem + "-*"));
+            out.printf(Locale.ROOT, "%s: %d parts, %d joints%s, %d ms -> %s%n", label, s.parts().size(),
+                    s.joints().size(), s.confidenceNote(), ms, new File(outDir, stem + "-*"));
             return true;
         } catch (InputException e) {
             err.println("rigid-parts: " + label + ": " + e.getMessage());

@@ -21,6 +21,14 @@ public final class Segmentation {
     private final double resolution;
     private final double scale;
     private final Map<String, Double> stageMillis;
+    private final double explained;
+
+    /**
+     * Below this share of explained points a segmentation is flagged as
+     * unreliable. On the generated benchmark (docs/benchmarks.md) wrong
+     * segmentations mostly fall below it and right ones above.
+     */
+    public static final double RELIABLE_SHARE = 0.90;
 
     public Segmentation(String method, PointSet pose1, PointSet pose2, int[] labels1, int[] labels2,
             List<Part> parts, List<Joint> joints, double resolution) {
@@ -34,6 +42,16 @@ public final class Segmentation {
      */
     public Segmentation(String method, PointSet pose1, PointSet pose2, int[] labels1, int[] labels2,
             List<Part> parts, List<Joint> joints, double resolution, double scale, Map<String, Double> stageMillis) {
+        this(method, pose1, pose2, labels1, labels2, parts, joints, resolution, scale, stageMillis, Double.NaN);
+    }
+
+    /**
+     * @param explained share of the object points, both poses, that their own
+     *        part's motion explains (see {@link #explained()}); NaN if not measured
+     */
+    public Segmentation(String method, PointSet pose1, PointSet pose2, int[] labels1, int[] labels2,
+            List<Part> parts, List<Joint> joints, double resolution, double scale, Map<String, Double> stageMillis,
+            double explained) {
         if (labels1.length != pose1.size() || labels2.length != pose2.size()) {
             throw new IllegalArgumentException("one label per point is required");
         }
@@ -47,6 +65,34 @@ public final class Segmentation {
         this.resolution = resolution;
         this.scale = scale;
         this.stageMillis = Collections.unmodifiableMap(new LinkedHashMap<>(stageMillis));
+        this.explained = explained;
+    }
+
+    /**
+     * Share of the object points of both poses whose part's motion carries
+     * them onto the other pose's hull within the residual threshold; NaN
+     * when the method does not measure it (the linear pipeline, the
+     * thesis's feature settings).
+     */
+    public double explained() {
+        return explained;
+    }
+
+    /**
+     * ", explained 93%" or ", explained 71%: unreliable", empty when the share
+     * was not measured; for one-line summaries.
+     */
+    public String confidenceNote() {
+        if (Double.isNaN(explained)) {
+            return "";
+        }
+        return String.format(java.util.Locale.ROOT, ", explained %.0f%%%s", 100 * explained,
+                reliable() ? "" : ": unreliable, check the result");
+    }
+
+    /** False when the explained share was measured and is below {@link #RELIABLE_SHARE}. */
+    public boolean reliable() {
+        return Double.isNaN(explained) || explained >= RELIABLE_SHARE;
     }
 
     /** Name of the pipeline that produced this result, e.g. "linear". */

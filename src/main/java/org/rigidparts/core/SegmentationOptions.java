@@ -41,6 +41,8 @@ public final class SegmentationOptions {
     private final double minPartFraction;
     private final boolean largestOverlapOnly;
     private final boolean erodeOverlaps;
+    private final boolean refine;
+    private final boolean patchHypotheses;
 
     private SegmentationOptions(Builder b) {
         this.noiseKeepFraction = b.noiseKeepFraction;
@@ -72,6 +74,8 @@ public final class SegmentationOptions {
         this.minPartFraction = b.minPartFraction;
         this.largestOverlapOnly = b.largestOverlapOnly;
         this.erodeOverlaps = b.erodeOverlaps;
+        this.refine = b.refine;
+        this.patchHypotheses = b.patchHypotheses;
     }
 
     public static SegmentationOptions defaults() {
@@ -113,6 +117,8 @@ public final class SegmentationOptions {
         b.minPartFraction = minPartFraction;
         b.largestOverlapOnly = largestOverlapOnly;
         b.erodeOverlaps = erodeOverlaps;
+        b.refine = refine;
+        b.patchHypotheses = patchHypotheses;
         return b;
     }
 
@@ -310,12 +316,31 @@ public final class SegmentationOptions {
     }
 
     /**
+     * Refine the parts found as a whole (our addition): relabel every point by
+     * the motion that explains it best, refit motions, merge parts that move
+     * alike; see {@code GlobalRefinement}.
+     */
+    public boolean refine() {
+        return refine;
+    }
+
+    /**
+     * Add motion hypotheses from aligned hull patches to RANSAC's (our
+     * addition; see {@code PatchAlignment}), so that the largest rigid part
+     * does not hang on descriptor matches alone.
+     */
+    public boolean patchHypotheses() {
+        return patchHypotheses;
+    }
+
+    /**
      * The thesis's own choices for the feature method (chapter 4): largest
      * overlapping cluster only, no erosion, greedy joint rotation about the
      * contact estimates. Thresholds stay derived from the data.
      */
     public Builder thesisFeatureChoices() {
-        return toBuilder().largestOverlapOnly(true).erodeOverlaps(false).jointSearch("greedy");
+        return toBuilder().largestOverlapOnly(true).erodeOverlaps(false).refine(false)
+                .patchHypotheses(false).jointSearch("greedy");
     }
 
     /** Fewest points of a meaningful part in a pose of {@code n} object points. */
@@ -332,14 +357,14 @@ public final class SegmentationOptions {
                         + "  feature: normal_radius=%.2f normal_neighbours=%s feature_radius=%.2f "
                         + "feature_neighbours=%s layout=%s bins=%d distance=%s unique=%b orient=%b "
                         + "ransac_overlap=%.2f ransac_confidence=%.3f ransac_max=%d joint_overlap=%.2f "
-                        + "min_weight=%.2f rotation=%s min_part=%.3f largest_only=%b erode=%b",
+                        + "min_weight=%.2f rotation=%s min_part=%.3f largest_only=%b erode=%b refine=%b patches=%b",
                 resolution, scale, growRadius(resolution), noiseKeepFraction, seed, matchThreshold(resolution),
                 matchTrim, icpIterations, maxTreeDepth, jointNeighbours, adjacencyRadius(resolution),
                 normalRadius(resolution, scale), count(normalNeighbours), featureRadius(resolution, scale),
                 count(featureNeighbours), histogramLayout, histogramBins(), histogramDistance, uniqueHistograms,
                 orientNormals, ransacOverlap(resolution), ransacConfidence, ransacMaxIterations,
                 jointOverlap(resolution), minJointWeight, jointSearch, minPartFraction, largestOverlapOnly,
-                erodeOverlaps);
+                erodeOverlaps, refine, patchHypotheses);
     }
 
     private static String count(int k) {
@@ -381,6 +406,8 @@ public final class SegmentationOptions {
         private double minPartFraction = 0.02;
         private boolean largestOverlapOnly = false;
         private boolean erodeOverlaps = true;
+        private boolean refine = true;
+        private boolean patchHypotheses = true;
 
         private Builder() {
         }
@@ -392,6 +419,16 @@ public final class SegmentationOptions {
 
         public Builder erodeOverlaps(boolean v) {
             erodeOverlaps = v;
+            return this;
+        }
+
+        public Builder refine(boolean v) {
+            refine = v;
+            return this;
+        }
+
+        public Builder patchHypotheses(boolean v) {
+            patchHypotheses = v;
             return this;
         }
 

@@ -16,7 +16,8 @@ import org.rigidparts.core.SegmentationOptions;
 /** Runs a method on cases with ground truth and tabulates the scores; drives the CLI and the regression tests. */
 public final class Benchmark {
     public static final String CSV_HEADER =
-            "case,method,accuracy,adjusted_rand,predicted_parts,true_parts,joint_error_px,scored_points,excluded_points";
+            "case,method,accuracy,adjusted_rand,predicted_parts,true_parts,joint_error_px,scored_points,excluded_points,"
+                    + "resolution,explained";
 
     private Benchmark() {
     }
@@ -64,15 +65,19 @@ public final class Benchmark {
     public static void writeCsv(File file, String method, List<Score> scores) throws IOException {
         StringBuilder b = new StringBuilder(CSV_HEADER).append('\n');
         for (Score s : scores) {
-            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d%n", s.name(), method, s.accuracy(),
-                    s.adjustedRand(), s.predictedParts(), s.trueParts(), fmt(s.jointError()), s.scoredPoints(),
-                    s.excludedPoints()));
+            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s%n", s.name(), method,
+                    s.accuracy(), s.adjustedRand(), s.predictedParts(), s.trueParts(), fmt(s.jointError()),
+                    s.scoredPoints(), s.excludedPoints(), s.resolution(), share(s.explained())));
         }
         File dir = file.getAbsoluteFile().getParentFile();
         if (dir != null && !dir.isDirectory() && !dir.mkdirs()) {
             throw new IOException("cannot create folder " + dir);
         }
         Files.write(file.toPath(), b.toString().getBytes(StandardCharsets.UTF_8));
+    }
+
+    static String share(double v) {
+        return Double.isNaN(v) ? "n/a" : String.format(Locale.ROOT, "%.4f", v);
     }
 
     static String fmt(double v) {

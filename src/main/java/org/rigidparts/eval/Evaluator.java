@@ -19,7 +19,12 @@ public final class Evaluator {
 
     public static Score evaluate(String name, Segmentation s, GroundTruth truth) {
         return evaluate(name, s.points(1), s.points(2), s.labels(1), s.labels(2), s.joints(), truth,
-                s.resolution());
+                s.resolution(), s.explained());
+    }
+
+    public static Score evaluate(String name, PointSet pose1, PointSet pose2, int[] predicted1, int[] predicted2,
+            List<Joint> joints, GroundTruth truth, double resolution) {
+        return evaluate(name, pose1, pose2, predicted1, predicted2, joints, truth, resolution, Double.NaN);
     }
 
     /**
@@ -27,8 +32,9 @@ public final class Evaluator {
      * @param joints predicted joints, may be empty
      * @param resolution the point spacing, for the joint band
      */
+    /** @param explained the segmentation's explained share, NaN if not known */
     public static Score evaluate(String name, PointSet pose1, PointSet pose2, int[] predicted1, int[] predicted2,
-            List<Joint> joints, GroundTruth truth, double resolution) {
+            List<Joint> joints, GroundTruth truth, double resolution, double explained) {
         PointSet[] poses = {pose1, pose2};
         int[][] predicted = {predicted1, predicted2};
         IntList t = new IntList(), p = new IntList();
@@ -78,7 +84,7 @@ public final class Evaluator {
         double accuracy = ta.length == 0 ? Double.NaN : correct / ta.length;
         double ari = AdjustedRand.index(ta, pa);
         return new Score(name, accuracy, ari, count(predSeen), count(trueSeen),
-                jointError(truth.joints(), joints), ta.length, excluded);
+                jointError(truth.joints(), joints), ta.length, excluded, resolution, explained);
     }
 
     private static boolean inJointBand(List<TrueJoint> joints, int pose, double x, double y, double resolution) {

@@ -10,9 +10,13 @@ public final class Score {
     private final double jointError;
     private final int scoredPoints;
     private final int excludedPoints;
+    private final double resolution;
+    private final double explained;
 
     Score(String name, double accuracy, double adjustedRand, int predictedParts, int trueParts, double jointError,
-            int scoredPoints, int excludedPoints) {
+            int scoredPoints, int excludedPoints, double resolution, double explained) {
+        this.resolution = resolution;
+        this.explained = explained;
         this.name = name;
         this.accuracy = accuracy;
         this.adjustedRand = adjustedRand;
@@ -25,6 +29,21 @@ public final class Score {
 
     public String name() {
         return name;
+    }
+
+    /** The point spacing of the case, px. */
+    public double resolution() {
+        return resolution;
+    }
+
+    /** The median joint error in point spacings. */
+    public double jointErrorInSpacings() {
+        return jointError / resolution;
+    }
+
+    /** The segmentation's own explained share (see Segmentation#explained), NaN if not measured. */
+    public double explained() {
+        return explained;
     }
 
     /** Share of scored points whose part is right after the best one-to-one matching of parts. */

@@ -2,6 +2,7 @@ package org.rigidparts.feature;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.rigidparts.core.CurveDistance;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.Icp;
 import org.rigidparts.core.Joint;
@@ -14,6 +15,7 @@ import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
 import org.rigidparts.core.StageTimer;
 import org.rigidparts.linear.JointEstimator;
+import org.rigidparts.refine.GlobalRefinement;
 
 /**
  * The feature-based approach of thesis chapter 4: normals, FPFH, reciprocal
@@ -43,25 +45,159 @@ public final class FeaturePipeline {
         Descriptors d1 = Descriptors.compute(o1, options, r, scale, timer, 0.05);
         Descriptors d2 = Descriptors.compute(o2, options, r, scale, timer, 0.15);
         FeatureDiagnostics diagnostics = new FeatureDiagnostics();
-        IterativeSegmentation seg = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale, diagnostics, timer);
+        IterativeSegmentation.Shared shared = new IterativeSegmentation.Shared();
+        IterativeSegmentation seg = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale, diagnostics, timer,
+                0, shared);
         List<DetectedPart> detected = seg.run();
 
         timer.begin("Refining motions", 0.9);
-        Icp icp = new Icp(options.icpIterations(), Math.max(1.0, r), options.matchTrim());
+        int[] labels1 = seg.labels(1), labels2 = seg.labels(2);
+        RigidTransform[] motions;
         List<Part> parts = new ArrayList<>();
-        RigidTransform[] motions = new RigidTransform[detected.size() + 1];
-        for (DetectedPart p : detected) {
-            PointSet a = o1.subset(p.members1), b = o2.subset(p.members2);
-            Icp.Result fit = icp.register(a, b, p.motion);
-            motions[p.id] = fit.transform();
-            parts.add(new Part(p.id, p.members1.length, p.members2.length, fit.transform(), fit.symmetricError()));
+        List<Joint> joints;
+        Refined refined = null;
+        if (options.refine() && !detected.isEmpty()) {
+            double tau = residualThreshold(o1, o2, r);
+            refined = refine(o1, o2, detected, labels1, labels2, options, r, tau);
+            // Several first parts: the discovery hangs on its first part, so start again from
+            // RANSAC's runners-up and keep the segmentation that explains the points best.
+            for (int v = 1; v <= LrpRansac.ALTERNATIVES; v++) {
+                timer.begin("Alternative first part " + v, 0.9);
+                IterativeSegmentation alt = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
+                        new FeatureDiagnostics(), timer, v, shared);
+                List<DetectedPart> found = alt.run();
+                if (!alt.variantFound()) {
+                    break;
+                }
+                Refined other = refine(o1, o2, found, alt.labels(1), alt.labels(2), options, r, tau);
+                if (other.result.energy < refined.result.energy) {
+                    refined = other;
+                }
+            }
+            timer.begin("Refining motions", 0.95);
         }
-        List<Joint> joints = joints(detected, motions, o1, o2, options.adjacencyRadius(r));
+        if (refined != null) {
+            labels1 = refined.result.labels1;
+            labels2 = refined.result.labels2;
+            motions = refined.result.motions;
+            for (int k = 1; k < motions.length; k++) {
+                parts.add(new Part(k, count(labels1, k), count(labels2, k), motions[k], refined.result.residuals[k]));
+            }
+            joints = refined.joints;
+        } else {
+            Icp icp = new Icp(options.icpIterations(), Math.max(1.0, r), options.matchTrim());
+            motions = new RigidTransform[detected.size() + 1];
+            for (DetectedPart p : detected) {
+                PointSet a = o1.subset(p.members1), b = o2.subset(p.members2);
+                Icp.Result fit = icp.register(a, b, p.motion);
+                motions[p.id] = fit.transform();
+                parts.add(new Part(p.id, p.members1.length, p.members2.length, fit.transform(),
+                        fit.symmetricError()));
+            }
+            joints = joints(detected, motions, o1, o2, options.adjacencyRadius(r));
+        }
         timer.end();
-        Segmentation s = new Segmentation(NAME, prep.input(1), prep.input(2), prep.inputLabels(1, seg.labels(1)),
-                prep.inputLabels(2, seg.labels(2)), parts, joints, r, scale, timer.millis());
+        Segmentation s = new Segmentation(NAME, prep.input(1), prep.input(2), prep.inputLabels(1, labels1),
+                prep.inputLabels(2, labels2), parts, joints, r, scale, timer.millis(),
+                refined != null ? refined.result.explained : Double.NaN);
         progress.progress("Done", 1.0);
         return new FeatureResult(s, prep, diagnostics);
+    }
+
+    private static final class Refined {
+        final GlobalRefinement.Result result;
+        final List<Joint> joints;
+
+        Refined(GlobalRefinement.Result result, List<Joint> joints) {
+            this.result = result;
+            this.joints = joints;
+        }
+    }
+
+    /**
+     * Global refinement of the detected parts at residual threshold tau.
+     * Joints of the detection follow their parts through merges and are
+     * placed again with the refined motions.
+     */
+    private static Refined refine(PointSet o1, PointSet o2, List<DetectedPart> detected, int[] labels1,
+            int[] labels2, SegmentationOptions options, double r, double tau) {
+        RigidTransform[] start = motions(detected);
+        double reach = CURVE_REACH * r;
+        int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
+        GlobalRefinement g = new GlobalRefinement(o1, o2, tau, options.growRadius(r), reach, SMOOTHING,
+                MERGE_SHARE * Math.min(min1, min2), min1, min2, LINK_SHARE * PreparedPair.gyration(o1));
+        GlobalRefinement.Result res = g.refine(labels1, labels2, start);
+        List<Joint> joints = new ArrayList<>();
+        java.util.Set<Long> seen = new java.util.HashSet<>();
+        for (DetectedPart p : detected) {
+            if (p.parent <= 0) {
+                continue;
+            }
+            int parent = res.mapping[p.parent], child = res.mapping[p.id];
+            if (parent == 0 || child == 0 || parent == child || !seen.add(pairKey(parent, child))) {
+                continue;
+            }
+            double reachOfChild = PreparedPair.gyration(o1.subset(members(res.labels1, child)));
+            double[] pivot = JointEstimator.pivot(res.motions[parent], res.motions[child],
+                    new double[] {p.joint[0], p.joint[1]}, reachOfChild);
+            double px = pivot != null ? pivot[0] : p.joint[0], py = pivot != null ? pivot[1] : p.joint[1];
+            joints.add(new Joint(joints.size() + 1, parent, child, px, py, res.motions[child].applyX(px, py),
+                    res.motions[child].applyY(px, py)));
+        }
+        return new Refined(res, joints);
+    }
+
+    private static RigidTransform[] motions(List<DetectedPart> detected) {
+        RigidTransform[] m = new RigidTransform[detected.size() + 1];
+        for (DetectedPart p : detected) {
+            m[p.id] = p.motion;
+        }
+        return m;
+    }
+
+    /**
+     * The residual at which a point counts as unexplained, from the data's own
+     * noise: a multiple of the hulls' roughness (see CurveDistance#roughness),
+     * at least a pixel. It does not depend on any detection, so segmentations
+     * from different first parts are judged alike.
+     */
+    private static double residualThreshold(PointSet o1, PointSet o2, double r) {
+        double rough = Math.max(new CurveDistance(o1, CURVE_REACH * r).roughness(),
+                new CurveDistance(o2, CURVE_REACH * r).roughness());
+        return Math.max(1.0, RESIDUAL_FACTOR * rough);
+    }
+
+    /** Pieces of a part farther apart than this share of the object's radius of gyration are split. */
+    static final double LINK_SHARE = 0.5;
+    /** Largest gap a curve segment bridges, in point spacings. */
+    static final double CURVE_REACH = 3.0;
+    /** Multiple of the hulls' roughness at which a point counts as unexplained. */
+    static final double RESIDUAL_FACTOR = 4.0;
+    /** Weight of the smoothing term against one point's cost. */
+    static final double SMOOTHING = 0.5;
+    /** A part must be worth this share of the smallest part's points to stay apart from its neighbour. */
+    static final double MERGE_SHARE = 0.5;
+
+    private static long pairKey(int a, int b) {
+        return Math.min(a, b) * 100000L + Math.max(a, b);
+    }
+
+    private static int count(int[] labels, int k) {
+        int c = 0;
+        for (int l : labels) {
+            c += l == k ? 1 : 0;
+        }
+        return c;
+    }
+
+    private static int[] members(int[] labels, int k) {
+        org.rigidparts.core.IntList m = new org.rigidparts.core.IntList();
+        for (int i = 0; i < labels.length; i++) {
+            if (labels[i] == k) {
+                m.add(i);
+            }
+        }
+        return m.toArray();
     }
 
     /**

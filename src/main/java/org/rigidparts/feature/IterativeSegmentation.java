@@ -47,8 +47,24 @@ final class IterativeSegmentation {
     private final FeatureDiagnostics diagnostics;
     private final StageTimer timer;
 
+    /** Which first largest rigid part to start from: 0 the best, k the k-th alternative. */
+    private final int variant;
+    private final Shared shared;
+    private boolean variantFound;
+
     IterativeSegmentation(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, SegmentationOptions options,
             double r, double scale, FeatureDiagnostics diagnostics, StageTimer timer) {
+        this(o1, o2, d1, d2, options, r, scale, diagnostics, timer, 0, new Shared());
+    }
+
+    /**
+     * @param variant 0 starts from RANSAC's best first part, k from its k-th
+     *        alternative (see LrpRansac.Result#alternatives)
+     */
+    IterativeSegmentation(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, SegmentationOptions options,
+            double r, double scale, FeatureDiagnostics diagnostics, StageTimer timer, int variant, Shared shared) {
+        this.variant = variant;
+        this.shared = shared;
         this.o1 = o1;
         this.o2 = o2;
         this.d1 = d1;
@@ -90,6 +106,11 @@ final class IterativeSegmentation {
         return parts;
     }
 
+    /** Whether the run started from the variant asked for; false when RANSAC had no such alternative. */
+    boolean variantFound() {
+        return variantFound;
+    }
+
     int[] labels(int pose) {
         return pose == 1 ? labels1 : labels2;
     }
@@ -102,6 +123,57 @@ final class IterativeSegmentation {
         if (cand1.length < minPart1 || cand2.length < minPart2) {
             return null;
         }
+        Search search = first && shared.first != null ? shared.first : search(cand1, cand2, rng, first);
+        if (first) {
+            shared.first = search;
+        }
+        Subset src = search.src, dst = search.dst;
+        LrpRansac.Result res = search.result;
+        if (res == null) {
+            return null;
+        }
+        RigidTransform motion = res.transform;
+        Overlap found = res.overlap;
+        if (first && variant > 0) {
+            if (res.alternatives.size() < variant) {
+                return null;
+            }
+            motion = res.alternatives.get(variant - 1);
+            found = options.largestOverlapOnly() ? Overlap.of(src, dst, motion, options.ransacOverlap(r), growRadius)
+                    : Overlap.meaningful(src, dst, motion, options.ransacOverlap(r), growRadius, minPart1, minPart2);
+        }
+        if (first) {
+            variantFound = true;
+        }
+        Overlap o = options.erodeOverlaps() ? found.eroded(src, dst, erosion(options.ransacOverlap(r))) : found;
+        if (o.cluster1.length < minPart1 || o.cluster2.length < minPart2) {
+            return null;
+        }
+        return addPart(members(src, o.cluster1), members(dst, o.cluster2), motion, 0, null);
+    }
+
+    /** One RANSAC search for a largest rigid part: the candidates it ran on and its result. */
+    static final class Search {
+        final Subset src;
+        final Subset dst;
+        final LrpRansac.Result result;
+
+        Search(Subset src, Subset dst, LrpRansac.Result result) {
+            this.src = src;
+            this.dst = dst;
+            this.result = result;
+        }
+    }
+
+    /**
+     * What runs from different first parts share: the first search, which
+     * is the same for all of them and the most costly step.
+     */
+    static final class Shared {
+        Search first;
+    }
+
+    private Search search(int[] cand1, int[] cand2, Random rng, boolean first) {
         HistogramDistance distance = HistogramDistance.parse(options.histogramDistance());
         int[] m1 = options.uniqueHistograms() ? FeatureMatcher.unique(d1.histograms, cand1, d1.bins, distance) : cand1;
         int[] m2 = options.uniqueHistograms() ? FeatureMatcher.unique(d2.histograms, cand2, d2.bins, distance) : cand2;
@@ -116,7 +188,15 @@ final class IterativeSegmentation {
         int floor2 = options.largestOverlapOnly() ? Integer.MAX_VALUE : minPart2;
         LrpRansac ransac = new LrpRansac(options.ransacOverlap(r), growRadius, options.featureRadius(r, scale),
                 options.ransacConfidence(), options.ransacMaxIterations(), r, floor1, floor2);
-        LrpRansac.Result res = ransac.run(src, dst, slots, rng);
+        java.util.List<RigidTransform> extra = java.util.Collections.emptyList();
+        if (options.patchHypotheses()) {
+            timer.begin("Patch hypotheses", 0.35);
+            double feature = options.featureRadius(r, scale);
+            extra = new PatchAlignment(2 * feature, options.ransacOverlap(r), Math.max(r, 3.0))
+                    .hypotheses(src, tangents(d1.normals, cand1), dst, tangents(d2.normals, cand2));
+            timer.begin("RANSAC", 0.4);
+        }
+        LrpRansac.Result res = ransac.run(src, dst, slots, rng, extra);
         if (first) {
             diagnostics.matchSource = sourcesOf(cs);
             diagnostics.matchTarget = targetsOf(cs);
@@ -126,15 +206,7 @@ final class IterativeSegmentation {
                 diagnostics.ransacIterations = res.iterations;
             }
         }
-        if (res == null) {
-            return null;
-        }
-        Overlap o = options.erodeOverlaps() ? res.overlap.eroded(src, dst, erosion(options.ransacOverlap(r)))
-                : res.overlap;
-        if (o.cluster1.length < minPart1 || o.cluster2.length < minPart2) {
-            return null;
-        }
-        return addPart(members(src, o.cluster1), members(dst, o.cluster2), res.transform, 0, null);
+        return new Search(src, dst, res);
     }
 
     /**
@@ -366,6 +438,14 @@ final class IterativeSegmentation {
             t[k] = slot2[cs.target(k)];
         }
         return new Correspondences(s, t);
+    }
+
+    private static double[] tangents(Normals normals, int[] members) {
+        double[] t = new double[members.length];
+        for (int k = 0; k < members.length; k++) {
+            t[k] = Math.atan2(normals.y(members[k]), normals.x(members[k])) + Math.PI / 2;
+        }
+        return t;
     }
 
     private static int[] sourcesOf(Correspondences cs) {

@@ -27,12 +27,16 @@ final class LrpRansac {
         final Overlap overlap;
         final int[] inliers;
         final int iterations;
+        /** Runner-up motions, best first, whose pose-1 clusters differ from the winner's and each other's. */
+        final java.util.List<RigidTransform> alternatives;
 
-        Result(RigidTransform transform, Overlap overlap, int[] inliers, int iterations) {
+        Result(RigidTransform transform, Overlap overlap, int[] inliers, int iterations,
+                java.util.List<RigidTransform> alternatives) {
             this.transform = transform;
             this.overlap = overlap;
             this.inliers = inliers;
             this.iterations = iterations;
+            this.alternatives = alternatives;
         }
     }
 
@@ -70,14 +74,32 @@ final class LrpRansac {
      * @return null when no valid sample exists
      */
     Result run(Subset src, Subset dst, Correspondences cs, Random rng) {
+        return run(src, dst, cs, rng, java.util.Collections.<RigidTransform>emptyList());
+    }
+
+    /**
+     * As {@link #run(Subset, Subset, Correspondences, Random)}, with further
+     * hypotheses from elsewhere (see PatchAlignment) scored first on the same
+     * terms.
+     */
+    Result run(Subset src, Subset dst, Correspondences cs, Random rng, java.util.List<RigidTransform> extra) {
         int m = cs.size();
-        if (m < 2) {
-            return null;
-        }
         RigidTransform best = null;
         int bestScore = -1;
+        Leaders leaders = new Leaders(LEADERS, src.points, DISTINCT * tau);
+        for (RigidTransform t : extra) {
+            int score = score(src, dst, t);
+            leaders.offer(score, t);
+            if (score > bestScore) {
+                bestScore = score;
+                best = t;
+            }
+        }
+        if (m < 2 && best == null) {
+            return null;
+        }
         int bestInliers = 0;
-        long needed = maxIterations;
+        long needed = m < 2 ? 0 : maxIterations;
         int it = 0;
         int draws = 0;
         // Degenerate samples do not count as iterations, but draws are capped too, so this ends.
@@ -96,6 +118,7 @@ final class LrpRansac {
                 continue; // cannot come close to the best: skip the full score
             }
             int score = score(src, dst, t);
+            leaders.offer(score, t);
             if (score > bestScore) {
                 bestScore = score;
                 best = t;
@@ -113,8 +136,133 @@ final class LrpRansac {
             refined = best; // refinement must not lose support
             o = overlap(src, dst, best);
         }
-        return new Result(refined, o, inliers(src.points, dst.points, cs, refined), it);
+        return new Result(refined, o, inliers(src.points, dst.points, cs, refined), it,
+                alternatives(src, dst, refined, leaders, bestScore));
     }
+
+    /** Hypotheses remembered as runners-up. */
+    static final int LEADERS = 24;
+    /** Alternatives returned at most. */
+    static final int ALTERNATIVES = 6;
+
+    /**
+     * The best runners-up whose motions differ from the winner's and from
+     * each other's on the points they explain, scoring at least half the
+     * winner's. Motions are compared, not clusters: on a chain of alike links
+     * a motion that slides the chain by one link overlaps more points than
+     * the right one, and the right one's cluster lies inside the wrong one's.
+     */
+    private java.util.List<RigidTransform> alternatives(Subset src, Subset dst, RigidTransform winner, Leaders leaders,
+            int bestScore) {
+        java.util.List<RigidTransform> taken = new java.util.ArrayList<>();
+        taken.add(winner);
+        java.util.List<RigidTransform> out = new java.util.ArrayList<>();
+        for (int k = 0; k < leaders.size && out.size() < ALTERNATIVES; k++) {
+            if (leaders.score[k] < 0.5 * bestScore) {
+                break;
+            }
+            RigidTransform t = leaders.motion[k];
+            int[] c = overlapSource(src, dst, t);
+            boolean fresh = true;
+            for (RigidTransform u : taken) {
+                fresh &= medianDisplacement(src.points, c, t, u) > DISTINCT * tau;
+            }
+            if (fresh) {
+                taken.add(t);
+                out.add(t);
+            }
+        }
+        return out;
+    }
+
+    /** Two motions that move a cluster's points, by the median, less than this many taus apart are one. */
+    static final double DISTINCT = 4.0;
+
+    private static double medianDisplacement(PointSet p, int[] c, RigidTransform a, RigidTransform b) {
+        if (c.length == 0) {
+            return 0;
+        }
+        double[] d = new double[c.length];
+        for (int k = 0; k < c.length; k++) {
+            double x = p.x(c[k]), y = p.y(c[k]);
+            d[k] = Math.hypot(a.applyX(x, y) - b.applyX(x, y), a.applyY(x, y) - b.applyY(x, y));
+        }
+        java.util.Arrays.sort(d);
+        return d[d.length / 2];
+    }
+
+    /**
+     * The highest-scoring distinct hypotheses seen, best first. RANSAC draws
+     * the winner's motion again and again with small differences; a new
+     * hypothesis that moves a handful of spread reference points like one
+     * already held (median within {@code alike} px) replaces it only when it
+     * scores higher, so the list keeps different motions.
+     */
+    private static final class Leaders {
+        final int[] score;
+        final RigidTransform[] motion;
+        int size;
+        private final double[] refX;
+        private final double[] refY;
+        private final double alike;
+
+        Leaders(int capacity, PointSet points, double alike) {
+            score = new int[capacity];
+            motion = new RigidTransform[capacity];
+            int[] ref = PatchAlignment.spread(points, REFERENCE_POINTS);
+            refX = new double[ref.length];
+            refY = new double[ref.length];
+            for (int k = 0; k < ref.length; k++) {
+                refX[k] = points.x(ref[k]);
+                refY[k] = points.y(ref[k]);
+            }
+            this.alike = alike;
+        }
+
+        void offer(int s, RigidTransform t) {
+            for (int k = 0; k < size; k++) {
+                if (same(motion[k], t)) {
+                    if (s > score[k]) {
+                        remove(k);
+                        break;
+                    }
+                    return;
+                }
+            }
+            if (size == score.length && s <= score[size - 1]) {
+                return;
+            }
+            int k = size < score.length ? size++ : size - 1;
+            while (k > 0 && score[k - 1] < s) {
+                score[k] = score[k - 1];
+                motion[k] = motion[k - 1];
+                k--;
+            }
+            score[k] = s;
+            motion[k] = t;
+        }
+
+        private void remove(int k) {
+            for (int j = k; j < size - 1; j++) {
+                score[j] = score[j + 1];
+                motion[j] = motion[j + 1];
+            }
+            size--;
+        }
+
+        private boolean same(RigidTransform a, RigidTransform b) {
+            double[] d = new double[refX.length];
+            for (int k = 0; k < d.length; k++) {
+                d[k] = Math.hypot(a.applyX(refX[k], refY[k]) - b.applyX(refX[k], refY[k]),
+                        a.applyY(refX[k], refY[k]) - b.applyY(refX[k], refY[k]));
+            }
+            java.util.Arrays.sort(d);
+            return d.length > 0 && d[d.length / 2] <= alike;
+        }
+    }
+
+    /** Spread points on which two hypotheses are compared. */
+    static final int REFERENCE_POINTS = 8;
 
     /**
      * The points a hypothesis overlaps, in clusters of a part's size (see

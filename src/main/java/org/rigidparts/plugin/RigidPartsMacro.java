@@ -137,8 +137,8 @@ public final class RigidPartsMacro {
     }
 
     static String summaryLine(ImagePlus imp, Segmentation s) {
-        return String.format(Locale.ROOT, "Rigid Parts (%s) on %s: %d parts, %d joints, resolution %.2f px",
-                s.method(), imp.getTitle(), s.parts().size(), s.joints().size(), s.resolution());
+        return String.format(Locale.ROOT, "Rigid Parts (%s) on %s: %d parts, %d joints, resolution %.2f px%s",
+                s.method(), imp.getTitle(), s.parts().size(), s.joints().size(), s.resolution(), s.confidenceNote());
     }
 
     private static String summary(ImagePlus imp, List<Segmentation> results) {

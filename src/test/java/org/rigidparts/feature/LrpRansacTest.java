@@ -68,4 +68,50 @@ class LrpRansacTest {
         assertEquals(113, ransac.requiredIterations(0.2));
         assertEquals(100000, ransac.requiredIterations(0));
     }
+
+    @Test
+    void keepsTheRunnerUpThatMovesAnotherPartAsAnAlternative() {
+        // two blobs far apart, moved differently; matches right on both
+        PointSet a = Shapes.blob(300);
+        double[] x = new double[600], y = new double[600];
+        RigidTransform ta = new RigidTransform(0.2, 10, -5), tb = new RigidTransform(-0.9, 700, 260);
+        double[] qx = new double[600], qy = new double[600];
+        for (int i = 0; i < 300; i++) {
+            x[i] = a.x(i);
+            y[i] = a.y(i);
+            x[i + 300] = a.x(i) + 400;
+            y[i + 300] = a.y(i) * 0.8;
+        }
+        for (int i = 0; i < 600; i++) {
+            RigidTransform t = i < 300 ? ta : tb;
+            qx[i] = t.applyX(x[i], y[i]);
+            qy[i] = t.applyY(x[i], y[i]);
+        }
+        PointSet p = new PointSet(x, y), q = new PointSet(qx, qy);
+        Random r = new Random(3);
+        int[] s = new int[120], t = new int[120];
+        for (int k = 0; k < 120; k++) {
+            s[k] = k < 80 ? r.nextInt(300) : 300 + r.nextInt(300);
+            t[k] = s[k];
+        }
+        int[] all = new int[600];
+        for (int i = 0; i < 600; i++) {
+            all[i] = i;
+        }
+        LrpRansac ransac = new LrpRansac(2, 4, 20, 0.999, 2000, 1.5, 10, 10);
+        LrpRansac.Result res = ransac.run(new Subset(p, all, 4), new Subset(q, all, 4), new Correspondences(s, t),
+                new Random(1));
+        double wa = Math.toDegrees(0.2), wb = Math.toDegrees(-0.9);
+        boolean winnerA = Math.abs(res.transform.angleDegrees() - wa) < 0.2;
+        assertTrue(winnerA || Math.abs(res.transform.angleDegrees() - wb) < 0.2, "winner " + res.transform);
+        double other = winnerA ? wb : wa;
+        boolean found = false;
+        for (RigidTransform alt : res.alternatives) {
+            found |= Math.abs(alt.angleDegrees() - other) < 0.5;
+            assertTrue(Math.abs(alt.angleDegrees() - res.transform.angleDegrees()) > 0.5
+                    || Math.hypot(alt.tx() - res.transform.tx(), alt.ty() - res.transform.ty()) > 8,
+                    "an alternative repeats the winner");
+        }
+        assertTrue(found, "the other blob's motion is not among " + res.alternatives);
+    }
 }

@@ -1,0 +1,151 @@
+package org.rigidparts.core;
+
+/**
+ * Distance from a query to the curve that a set of hull points samples, not
+ * to the nearest sample. Each point is joined to its nearest neighbour and to
+ * the nearest neighbour on its other side, which makes a local polyline; the
+ * distance is the one to the closest of the two segments at the nearest
+ * point. On hulls sampled every 7-10 px the nearest-sample distance has a
+ * floor of about half the spacing, the curve distance does not, so a small
+ * turn of a part stays visible.
+ */
+public final class CurveDistance {
+    private final PointSet points;
+    private final GridIndex index;
+    /** The two curve neighbours of each point, -1 where there is none. */
+    private final int[] left;
+    private final int[] right;
+
+    /**
+     * @param reach how far a curve neighbour may be, px: a gap wider than this
+     *        is not bridged (two or three times the point spacing)
+     */
+    public CurveDistance(PointSet points, double reach) {
+        this.points = points;
+        this.index = new GridIndex(points, Math.max(1.0, reach / 2));
+        int n = points.size();
+        left = new int[n];
+        right = new int[n];
+        final double reach2 = reach * reach;
+        for (int i = 0; i < n; i++) {
+            final int self = i;
+            final double px = points.x(i), py = points.y(i);
+            int a = index.nearestExcluding(px, py, i);
+            if (a < 0 || d2(points, a, px, py) > reach2) {
+                left[i] = -1;
+                right[i] = -1;
+                continue;
+            }
+            final double ax = points.x(a) - px, ay = points.y(a) - py;
+            final int[] best = {-1};
+            final double[] bestD2 = {Double.POSITIVE_INFINITY};
+            index.forEachWithin(px, py, reach, j -> {
+                if (j == self) {
+                    return;
+                }
+                double bx = points.x(j) - px, by = points.y(j) - py;
+                double dd = bx * bx + by * by;
+                if (bx * ax + by * ay < 0 && (dd < bestD2[0] || (dd == bestD2[0] && j < best[0]))) {
+                    bestD2[0] = dd;
+                    best[0] = j;
+                }
+            });
+            left[i] = a;
+            right[i] = best[0];
+        }
+    }
+
+    public PointSet points() {
+        return points;
+    }
+
+    public GridIndex index() {
+        return index;
+    }
+
+    /** Distance from (x, y) to the local curve at the nearest point; +infinity for an empty set. */
+    public double distance(double x, double y) {
+        int q = index.nearest(x, y);
+        if (q < 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        return Math.sqrt(footDistance2(q, x, y, null));
+    }
+
+    /**
+     * The point of the local curve closest to (x, y), written into {@code foot}
+     * as {x, y}; returns the nearest sample's index, -1 for an empty set.
+     */
+    public int foot(double x, double y, double[] foot) {
+        int q = index.nearest(x, y);
+        if (q >= 0) {
+            footDistance2(q, x, y, foot);
+        }
+        return q;
+    }
+
+    private double footDistance2(int q, double x, double y, double[] foot) {
+        double qx = points.x(q), qy = points.y(q);
+        double best = (x - qx) * (x - qx) + (y - qy) * (y - qy);
+        double fx = qx, fy = qy;
+        for (int side = 0; side < 2; side++) {
+            int o = side == 0 ? left[q] : right[q];
+            if (o < 0) {
+                continue;
+            }
+            double sx = points.x(o) - qx, sy = points.y(o) - qy;
+            double len2 = sx * sx + sy * sy;
+            double t = ((x - qx) * sx + (y - qy) * sy) / len2;
+            if (t <= 0 || t >= 1) {
+                continue;
+            }
+            double cx = qx + t * sx, cy = qy + t * sy;
+            double d = (x - cx) * (x - cx) + (y - cy) * (y - cy);
+            if (d < best) {
+                best = d;
+                fx = cx;
+                fy = cy;
+            }
+        }
+        if (foot != null) {
+            foot[0] = fx;
+            foot[1] = fy;
+        }
+        return best;
+    }
+
+    /**
+     * How far the samples stray from the curve through their neighbours: the
+     * median over points with two curve neighbours of the distance from the
+     * point to the chord between them. A smooth hull sampled every s px with
+     * bends of radius R gives about s^2 / 8R; pixel steps add their own. It is
+     * the residual that a perfect motion still leaves, from the data alone.
+     */
+    public double roughness() {
+        double[] d = new double[points.size()];
+        int n = 0;
+        for (int i = 0; i < points.size(); i++) {
+            int a = left[i], b = right[i];
+            if (a < 0 || b < 0) {
+                continue;
+            }
+            double ax = points.x(a), ay = points.y(a);
+            double sx = points.x(b) - ax, sy = points.y(b) - ay;
+            double len = Math.hypot(sx, sy);
+            if (len == 0) {
+                continue;
+            }
+            d[n++] = Math.abs((points.x(i) - ax) * sy - (points.y(i) - ay) * sx) / len;
+        }
+        if (n == 0) {
+            return 0;
+        }
+        java.util.Arrays.sort(d, 0, n);
+        return d[n / 2];
+    }
+
+    private static double d2(PointSet p, int i, double x, double y) {
+        double dx = p.x(i) - x, dy = p.y(i) - y;
+        return dx * dx + dy * dy;
+    }
+}

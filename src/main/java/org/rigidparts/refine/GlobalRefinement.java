@@ -1,0 +1,770 @@
+package org.rigidparts.refine;
+
+import java.util.Arrays;
+import org.rigidparts.core.CurveDistance;
+import org.rigidparts.core.GridIndex;
+import org.rigidparts.core.IntList;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.Procrustes;
+import org.rigidparts.core.RigidTransform;
+
+/**
+ * Refines a segmentation as a whole once its parts have been found: every
+ * point goes to the part whose motion explains it best, smoothed over its
+ * hull neighbours; each part's motion is refitted to its points against the
+ * other pose's curve; parts whose motions explain each other's points are
+ * merged, and parts too small to be real are dissolved. This repeats until
+ * the labels settle.
+ *
+ * <p>A point's cost for a part is its point-to-curve residual under the
+ * part's motion, squared and truncated at tau and scaled to [0, 1]: a point
+ * no motion explains costs 1 whichever part it joins. The labelling
+ * minimises the sum of these costs plus {@code smoothing} times the share of
+ * a point's neighbours with another label (iterated conditional modes).
+ * Merging two parts costs the rise in total cost; it happens when that rise
+ * is below {@code mergeCost}, the price of keeping a part.
+ */
+public final class GlobalRefinement {
+    /** Rounds of labelling, refitting and merging at most. */
+    static final int MAX_ROUNDS = 8;
+    /** Sweeps of iterated conditional modes per round at most. */
+    static final int MAX_SWEEPS = 10;
+    /** Alignment steps per part and round. */
+    static final int FIT_STEPS = 4;
+    /** Neighbours a point's smoothing term looks at, at most. */
+    static final int MAX_NEIGHBOURS = 8;
+
+    private final PointSet[] poses;
+    private final CurveDistance[] curves;
+    private final int[][][] neighbours;
+    private final double tau;
+    private final double smoothing;
+    private final double mergeCost;
+    private final int[] minPart;
+    private final double reach;
+    private final double linkRadius;
+    private double jointTolerance;
+
+    /**
+     * @param tau residual at which a point counts as unexplained, px
+     * @param neighbourRadius hull neighbourhood of the smoothing term, px
+     * @param reach largest gap a curve segment bridges, px
+     * @param smoothing weight of the smoothing term against a point's cost
+     * @param mergeCost rise in total cost below which two parts merge
+     * @param minPart1 fewest pose-1 points of a part
+     * @param minPart2 fewest pose-2 points of a part
+     * @param linkRadius pieces of a part farther apart than this in pose 1 are
+     *        split, and parts this far apart are never merged, px
+     */
+    public GlobalRefinement(PointSet pose1, PointSet pose2, double tau, double neighbourRadius, double reach,
+            double smoothing, double mergeCost, int minPart1, int minPart2, double linkRadius) {
+        this.linkRadius = linkRadius;
+        this.poses = new PointSet[] {pose1, pose2};
+        this.reach = reach;
+        this.curves = new CurveDistance[] {new CurveDistance(pose1, reach), new CurveDistance(pose2, reach)};
+        this.neighbours = new int[][][] {neighbourLists(pose1, curves[0].index(), neighbourRadius),
+            neighbourLists(pose2, curves[1].index(), neighbourRadius)};
+        this.tau = tau;
+        this.smoothing = smoothing;
+        this.mergeCost = mergeCost;
+        this.minPart = new int[] {minPart1, minPart2};
+    }
+
+    /**
+     * Lets the energy charge for joints that do not hold (see
+     * {@link Result#energy}): how far apart, px, the two parts may carry the
+     * place where they touch. 0, the default, turns the charge off.
+     */
+    public GlobalRefinement withJointTolerance(double tolerance) {
+        this.jointTolerance = tolerance;
+        return this;
+    }
+
+    /** What the refinement ends with. Labels are 1..parts; motions and residuals are indexed by label. */
+    public static final class Result {
+        public final int[] labels1;
+        public final int[] labels2;
+        public final RigidTransform[] motions;
+        /** Root-mean-square point-to-curve residual of each part's points, both poses, truncated at tau. */
+        public final double[] residuals;
+        /** Share of all points whose residual under their own part is below tau. */
+        public final double explained;
+        /** For each label given to {@link #refine}, the label it ended in, 0 when dissolved. */
+        public final int[] mapping;
+        /**
+         * What the segmentation costs: every point's cost under its own part,
+         * the merge cost for every part and, when asked for, the cost of broken
+         * joints. Lower is better; it compares segmentations of the same pair.
+         */
+        public final double energy;
+
+        Result(int[] labels1, int[] labels2, RigidTransform[] motions, double[] residuals, double explained,
+                int[] mapping, double energy) {
+            this.energy = energy;
+            this.labels1 = labels1;
+            this.labels2 = labels2;
+            this.motions = motions;
+            this.residuals = residuals;
+            this.explained = explained;
+            this.mapping = mapping;
+        }
+
+        public int partCount() {
+            return motions.length - 1;
+        }
+    }
+
+    /**
+     * @param labels1 initial pose-1 labels, 1..motions.length-1, 0 for unassigned
+     * @param labels2 initial pose-2 labels
+     * @param motions initial motion of each label, index 0 unused
+     */
+    public Result refine(int[] labels1, int[] labels2, RigidTransform[] motions) {
+        int given = motions.length - 1;
+        int[][] labels = {labels1.clone(), labels2.clone()};
+        RigidTransform[] t = linkRadius > 0 ? splitDistantPieces(labels, motions) : motions.clone();
+        int parts = t.length - 1;
+        boolean[] alive = new boolean[parts + 1];
+        int[] mapping = new int[parts + 1];
+        for (int k = 1; k <= parts; k++) {
+            alive[k] = true;
+            mapping[k] = k;
+        }
+        // Motions first: the labels given are the better half of what a detection knows.
+        for (int k = 1; k <= parts; k++) {
+            t[k] = refit(k, labels, t[k]);
+        }
+        fillUnassigned(labels, t, alive, parts);
+        double[][] cost = new double[2][];
+        for (int round = 0; round < MAX_ROUNDS; round++) {
+            boolean changed = false;
+            for (int pose = 0; pose < 2; pose++) {
+                cost[pose] = costs(pose, t, alive, labels[1 - pose]);
+                changed |= label(pose, labels[pose], cost[pose], alive, parts);
+            }
+            cost[0] = costs(0, t, alive, labels[1]);
+            changed |= merge(labels, cost, alive, parts, mapping, t);
+            changed |= dissolve(labels, alive, parts, mapping);
+            if (changed) {
+                fillUnassigned(labels, t, alive, parts);
+            }
+            for (int k = 1; k <= parts; k++) {
+                if (alive[k]) {
+                    t[k] = refit(k, labels, t[k]);
+                }
+            }
+            if (!changed && round > 0) {
+                break;
+            }
+        }
+        for (int pose = 0; pose < 2; pose++) {
+            cost[pose] = costs(pose, t, alive, labels[1 - pose]);
+            label(pose, labels[pose], cost[pose], alive, parts);
+        }
+        cost[0] = costs(0, t, alive, labels[1]);
+        Result r = compact(labels, cost, t, alive, mapping, parts);
+        // report the mapping of the labels given, through the label each one's largest piece kept
+        int[] givenMapping = new int[given + 1];
+        for (int k = 1; k <= given; k++) {
+            givenMapping[k] = r.mapping[k];
+        }
+        return new Result(r.labels1, r.labels2, r.motions, r.residuals, r.explained, givenMapping, r.energy);
+    }
+
+    /**
+     * A rigid part that came out as pieces far apart in pose 1 is most likely
+     * two parts one motion happens to explain (two alike limbs, say): each
+     * piece beyond the largest gets its own label with the same motion, to be
+     * refitted on its own. Their pose-2 points are left for relabelling.
+     */
+    private RigidTransform[] splitDistantPieces(int[][] labels, RigidTransform[] motions) {
+        java.util.List<RigidTransform> out = new java.util.ArrayList<>(java.util.Arrays.asList(motions));
+        int given = motions.length - 1;
+        PointSet p = poses[0];
+        GridIndex index = new GridIndex(p, Math.max(1.0, linkRadius / 2));
+        for (int k = 1; k <= given; k++) {
+            boolean[] mask = new boolean[p.size()];
+            int n = 0;
+            for (int i = 0; i < mask.length; i++) {
+                mask[i] = labels[0][i] == k;
+                n += mask[i] ? 1 : 0;
+            }
+            if (n == 0) {
+                continue;
+            }
+            org.rigidparts.core.RegionGrowing.Components c = org.rigidparts.core.RegionGrowing.grow(p, index,
+                    linkRadius, mask);
+            if (c.count() < 2) {
+                continue;
+            }
+            int keep = c.largest();
+            int[] newLabel = new int[c.count()];
+            for (int piece = 0; piece < c.count(); piece++) {
+                if (piece != keep) {
+                    out.add(motions[k]);
+                    newLabel[piece] = out.size() - 1;
+                }
+            }
+            for (int i = 0; i < mask.length; i++) {
+                if (mask[i] && c.componentOf(i) != keep) {
+                    labels[0][i] = newLabel[c.componentOf(i)];
+                }
+            }
+            for (int j = 0; j < labels[1].length; j++) {
+                if (labels[1][j] == k) {
+                    labels[1][j] = 0;
+                }
+            }
+        }
+        return out.toArray(new RigidTransform[0]);
+    }
+
+    /** Whether some pose-1 point of a lies within the link radius of one of b. */
+    private boolean near(int[] labels1, int a, int b) {
+        int[] mb = members(labels1, b);
+        if (mb.length == 0) {
+            return false;
+        }
+        PointSet pb = poses[0].subset(mb);
+        GridIndex ib = new GridIndex(pb, Math.max(1.0, linkRadius));
+        double r2 = linkRadius * linkRadius;
+        PointSet p = poses[0];
+        for (int i = 0; i < labels1.length; i++) {
+            if (labels1[i] == a) {
+                int q = ib.nearest(p.x(i), p.y(i));
+                double dx = pb.x(q) - p.x(i), dy = pb.y(q) - p.y(i);
+                if (dx * dx + dy * dy <= r2) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    /**
+     * Truncated, scaled squared residual of every point (rows) under every
+     * part's motion (columns), measured to the curve of the other pose's
+     * points of that part, so that both poses' labels agree; with
+     * {@code otherLabels} null, to the whole other pose.
+     */
+    private double[] costs(int pose, RigidTransform[] t, boolean[] alive, int[] otherLabels) {
+        PointSet p = poses[pose];
+        int parts = t.length - 1, n = p.size();
+        double[] c = new double[n * (parts + 1)];
+        for (int k = 1; k <= parts; k++) {
+            if (!alive[k]) {
+                continue;
+            }
+            CurveDistance target = otherLabels == null ? curves[1 - pose] : curveOf(1 - pose, otherLabels, k);
+            RigidTransform m = pose == 0 ? t[k] : t[k].inverse();
+            for (int i = 0; i < n; i++) {
+                c[i * (parts + 1) + k] = target == null ? 1 : cost(target, p.x(i), p.y(i), m);
+            }
+        }
+        return c;
+    }
+
+    private CurveDistance curveOf(int pose, int[] labels, int k) {
+        int[] m = members(labels, k);
+        return m.length == 0 ? null : new CurveDistance(poses[pose].subset(m), reach);
+    }
+
+    private double cost(CurveDistance target, double x, double y, RigidTransform m) {
+        double e = target.distance(m.applyX(x, y), m.applyY(x, y));
+        return Math.min(e * e, tau * tau) / (tau * tau);
+    }
+
+    /** Points without a part join the one whose motion explains them best against the whole other pose. */
+    private void fillUnassigned(int[][] labels, RigidTransform[] t, boolean[] alive, int parts) {
+        for (int pose = 0; pose < 2; pose++) {
+            boolean any = false;
+            for (int l : labels[pose]) {
+                any |= l <= 0 || !alive[l];
+            }
+            if (any) {
+                label(pose, labels[pose], costs(pose, t, alive, null), alive, parts);
+            }
+        }
+    }
+
+    /** Iterated conditional modes; returns whether any label changed. */
+    private boolean label(int pose, int[] labels, double[] cost, boolean[] alive, int parts) {
+        int n = labels.length, stride = parts + 1;
+        boolean changed = false;
+        for (int i = 0; i < n; i++) {
+            if (labels[i] <= 0 || !alive[labels[i]]) {
+                labels[i] = cheapest(cost, i, stride, alive);
+                changed = true;
+            }
+        }
+        int[][] nb = neighbours[pose];
+        double[] votes = new double[stride];
+        for (int sweep = 0; sweep < MAX_SWEEPS; sweep++) {
+            int moves = 0;
+            for (int i = 0; i < n; i++) {
+                Arrays.fill(votes, 0);
+                for (int j : nb[i]) {
+                    votes[labels[j]]++;
+                }
+                double share = nb[i].length == 0 ? 0 : smoothing / nb[i].length;
+                int best = labels[i];
+                double bestCost = cost[i * stride + best] + share * (nb[i].length - votes[best]);
+                for (int k = 1; k <= parts; k++) {
+                    if (!alive[k] || k == best) {
+                        continue;
+                    }
+                    double c = cost[i * stride + k] + share * (nb[i].length - votes[k]);
+                    if (c < bestCost - 1e-12) {
+                        bestCost = c;
+                        best = k;
+                    }
+                }
+                if (best != labels[i]) {
+                    labels[i] = best;
+                    moves++;
+                }
+            }
+            if (moves == 0) {
+                break;
+            }
+            changed = true;
+        }
+        return changed;
+    }
+
+    private static int cheapest(double[] cost, int i, int stride, boolean[] alive) {
+        int best = -1;
+        for (int k = 1; k < stride; k++) {
+            if (alive[k] && (best < 0 || cost[i * stride + k] < cost[i * stride + best])) {
+                best = k;
+            }
+        }
+        return best;
+    }
+
+    /**
+     * Merges the pair of parts whose union raises the total cost least, while
+     * that rise is below the merge cost; returns whether any merged.
+     */
+    private boolean merge(int[][] labels, double[][] cost, boolean[] alive, int parts, int[] mapping,
+            RigidTransform[] motions) {
+        boolean any = false;
+        int stride = parts + 1;
+        while (true) {
+            int ba = -1, bb = -1;
+            double best = Double.POSITIVE_INFINITY;
+            RigidTransform bestMotion = null;
+            for (int a = 1; a <= parts; a++) {
+                for (int b = a + 1; b <= parts; b++) {
+                    if (!alive[a] || !alive[b]) {
+                        continue;
+                    }
+                    if (!alike(labels[0], a, b, motions[a], motions[b])
+                            || (linkRadius > 0 && !near(labels[0], a, b))) {
+                        continue;
+                    }
+                    // Pieces of one part, each fitted on its own, may disagree by a pixel: fit them
+                    // together, and merge when the union costs little more than the two apart.
+                    int[] u1 = union(labels[0], a, b), u2 = union(labels[1], a, b);
+                    RigidTransform joint = refit(u1, u2, motions[count(labels, a) >= count(labels, b) ? a : b]);
+                    double[] rise = rises(labels, cost, stride, a, b, u1, u2, joint);
+                    if (rise != null && rise[0] < best) {
+                        best = rise[0];
+                        ba = a;
+                        bb = b;
+                        bestMotion = joint;
+                    }
+                }
+            }
+            if (ba < 0) {
+                return any;
+            }
+            relabel(labels, ba, bb, mapping);
+            alive[ba] = false;
+            any = true;
+            motions[bb] = bestMotion;
+            for (int pose = 0; pose < 2; pose++) {
+                cost[pose] = costs(pose, motions, alive, labels[1 - pose]);
+            }
+        }
+    }
+
+    /**
+     * Whether two parts' motions could be one: they move the parts' pose-1
+     * points, by the median, less than ALIKE taus apart.
+     */
+    private boolean alike(int[] labels1, int a, int b, RigidTransform ta, RigidTransform tb) {
+        int[] m = union(labels1, a, b);
+        if (m.length == 0) {
+            return false;
+        }
+        double[] d = new double[m.length];
+        PointSet p = poses[0];
+        for (int k = 0; k < m.length; k++) {
+            double x = p.x(m[k]), y = p.y(m[k]);
+            d[k] = Math.hypot(ta.applyX(x, y) - tb.applyX(x, y), ta.applyY(x, y) - tb.applyY(x, y));
+        }
+        Arrays.sort(d);
+        return d[d.length / 2] < ALIKE * tau;
+    }
+
+    /** Median disagreement of two motions, in taus, up to which a merge is tried. */
+    static final double ALIKE = 4.0;
+
+    private static int count(int[][] labels, int k) {
+        int c = 0;
+        for (int[] l : labels) {
+            for (int v : l) {
+                c += v == k ? 1 : 0;
+            }
+        }
+        return c;
+    }
+
+    private static int[] union(int[] labels, int a, int b) {
+        IntList m = new IntList();
+        for (int i = 0; i < labels.length; i++) {
+            if (labels[i] == a || labels[i] == b) {
+                m.add(i);
+            }
+        }
+        return m.toArray();
+    }
+
+    /**
+     * What merging a and b under the joint motion costs: null when the merge
+     * is ruled out, else {total rise}. The merge is allowed when the rise is
+     * below the merge cost, or small for the points involved: under a tenth of
+     * a fully unexplained point per point of the union, and under a quarter
+     * per point of the smaller part. Two pieces of one part, fitted apart,
+     * pass easily; a limb that turned by 10 degrees against its neighbour
+     * leaves most of its points unexplained and does not.
+     */
+    private double[] rises(int[][] labels, double[][] cost, int stride, int a, int b, int[] u1, int[] u2,
+            RigidTransform joint) {
+        double[][] under = {setCost(0, u1, u2, joint), setCost(1, u2, u1, joint.inverse())};
+        int[][] u = {u1, u2};
+        double total = 0, riseA = 0, riseB = 0;
+        int na = 0, nb = 0;
+        for (int pose = 0; pose < 2; pose++) {
+            for (int k = 0; k < u[pose].length; k++) {
+                int i = u[pose][k], l = labels[pose][i];
+                double r = under[pose][k] - cost[pose][i * stride + l];
+                total += r;
+                if (l == a) {
+                    riseA += r;
+                    na++;
+                } else {
+                    riseB += r;
+                    nb++;
+                }
+            }
+        }
+        double small = na <= nb ? riseA : riseB;
+        int nSmall = Math.min(na, nb);
+        boolean cheap = total < mergeCost;
+        boolean slight = total < UNION_RISE * (na + nb) && small < SMALL_RISE * nSmall;
+
+        return cheap || slight ? new double[] {total} : null;
+    }
+
+    /** Largest rise per point of the union for a merge that is not cheap. */
+    static final double UNION_RISE = 0.1;
+    /** Largest rise per point of the smaller part for such a merge. */
+    static final double SMALL_RISE = 0.25;
+
+    /** Each point of {@code own} (of pose {@code pose}) under motion m, against the curve of {@code other}. */
+    private double[] setCost(int pose, int[] own, int[] other, RigidTransform m) {
+        double[] c = new double[own.length];
+        if (other.length == 0) {
+            Arrays.fill(c, 1);
+            return c;
+        }
+        CurveDistance target = new CurveDistance(poses[1 - pose].subset(other), reach);
+        PointSet p = poses[pose];
+        for (int k = 0; k < own.length; k++) {
+            c[k] = cost(target, p.x(own[k]), p.y(own[k]), m);
+        }
+        return c;
+    }
+
+    /** Dissolves parts with too few points in either pose; their points are relabelled next round. */
+    private boolean dissolve(int[][] labels, boolean[] alive, int parts, int[] mapping) {
+        int[][] count = new int[2][parts + 1];
+        for (int pose = 0; pose < 2; pose++) {
+            for (int l : labels[pose]) {
+                count[pose][l]++;
+            }
+        }
+        int living = 0;
+        for (int k = 1; k <= parts; k++) {
+            living += alive[k] ? 1 : 0;
+        }
+        boolean any = false;
+        for (int k = 1; k <= parts && living > 1; k++) {
+            if (alive[k] && (count[0][k] < minPart[0] || count[1][k] < minPart[1])) {
+                alive[k] = false;
+                living--;
+                relabel(labels, k, 0, mapping);
+                any = true;
+            }
+        }
+        return any;
+    }
+
+    private static void relabel(int[][] labels, int from, int to, int[] mapping) {
+        for (int[] l : labels) {
+            for (int i = 0; i < l.length; i++) {
+                if (l[i] == from) {
+                    l[i] = to;
+                }
+            }
+        }
+        for (int k = 1; k < mapping.length; k++) {
+            if (mapping[k] == from) {
+                mapping[k] = to;
+            }
+        }
+    }
+
+    /**
+     * Aligns part k's pose-1 points to the pose-2 curve of its pose-2 points
+     * and back, trimmed at tau: closest points on the curve, not on the
+     * samples, so that the fit does not pull towards where the hull happened
+     * to be sampled.
+     */
+    private RigidTransform refit(int k, int[][] labels, RigidTransform start) {
+        return refit(members(labels[0], k), members(labels[1], k), start);
+    }
+
+    private RigidTransform refit(int[] m1, int[] m2, RigidTransform start) {
+        if (m1.length < 2 || m2.length < 2) {
+            return start;
+        }
+        PointSet a = poses[0].subset(m1), b = poses[1].subset(m2);
+        CurveDistance ca = new CurveDistance(a, reach), cb = new CurveDistance(b, reach);
+        int n = m1.length + m2.length;
+        double[] ax = new double[n], ay = new double[n], bx = new double[n], by = new double[n], w = new double[n];
+        double[] foot = new double[2];
+        RigidTransform t = start;
+        double gate = 2 * tau;
+        for (int step = 0; step < FIT_STEPS; step++) {
+            int used = 0;
+            for (int i = 0; i < a.size(); i++) {
+                double x = t.applyX(a.x(i), a.y(i)), y = t.applyY(a.x(i), a.y(i));
+                cb.foot(x, y, foot);
+                double d = Math.hypot(foot[0] - x, foot[1] - y);
+                ax[used] = a.x(i);
+                ay[used] = a.y(i);
+                bx[used] = foot[0];
+                by[used] = foot[1];
+                w[used++] = d < gate ? 1 : 0;
+            }
+            RigidTransform inv = t.inverse();
+            for (int j = 0; j < b.size(); j++) {
+                double x = inv.applyX(b.x(j), b.y(j)), y = inv.applyY(b.x(j), b.y(j));
+                ca.foot(x, y, foot);
+                double d = Math.hypot(foot[0] - x, foot[1] - y);
+                ax[used] = foot[0];
+                ay[used] = foot[1];
+                bx[used] = b.x(j);
+                by[used] = b.y(j);
+                w[used++] = d < gate ? 1 : 0;
+            }
+            RigidTransform next = Procrustes.fitWeighted(ax, ay, bx, by, w, used);
+            if (next == null) {
+                return t;
+            }
+            t = next;
+        }
+        return t;
+    }
+
+    /**
+     * The cost of joints that do not hold. Parts that touch in both poses are
+     * taken to be joined. Where two motions turn against each other they have
+     * one common point, the joint they imply; it must lie where the parts
+     * touch in pose 1, and the motions must carry it to where they touch in
+     * pose 2. A miss up to the joint tolerance is free (the hull passes a
+     * disc radius or so from the joint's centre); beyond, the charge grows
+     * to full at twice the tolerance. A segmentation that explains
+     * points by mapping a limb onto another limb breaks its joints; the right
+     * one does not. A broken joint costs as if half the smaller part's points
+     * were unexplained.
+     */
+    private double brokenJoints(int[][] labels, RigidTransform[] motions, int count) {
+        if (!(jointTolerance > 0)) {
+            return 0;
+        }
+        int n = count + 1;
+        java.util.Map<Integer, IntList>[] contacts = contacts(labels, n);
+        int[] size = new int[n];
+        for (int[] l : labels) {
+            for (int v : l) {
+                size[v]++;
+            }
+        }
+        double penalty = 0;
+        for (java.util.Map.Entry<Integer, IntList> e : contacts[0].entrySet()) {
+            IntList in2 = contacts[1].get(e.getKey());
+            if (in2 == null) {
+                continue;
+            }
+            int a = e.getKey() / n, b = e.getKey() % n;
+            IntList in1 = e.getValue();
+            double[] pivot = RigidTransform.commonPoint(motions[a], motions[b], Math.toRadians(MIN_JOINT_TURN));
+            double miss;
+            if (pivot == null) {
+                // the parts move alike: the joint holds where they touch
+                miss = Double.POSITIVE_INFINITY;
+                for (int k = 0; k < in1.size(); k++) {
+                    double x = poses[0].x(in1.get(k)), y = poses[0].y(in1.get(k));
+                    miss = Math.min(miss, Math.hypot(motions[a].applyX(x, y) - motions[b].applyX(x, y),
+                            motions[a].applyY(x, y) - motions[b].applyY(x, y)));
+                }
+            } else {
+                double qx = motions[a].applyX(pivot[0], pivot[1]), qy = motions[a].applyY(pivot[0], pivot[1]);
+                miss = Math.max(nearest(poses[0], in1, pivot[0], pivot[1]), nearest(poses[1], in2, qx, qy));
+            }
+            double d = Math.max(0, miss - jointTolerance) / jointTolerance;
+            penalty += Math.min(1.0, d) * 0.5 * Math.min(size[a], size[b]);
+        }
+        return penalty;
+    }
+
+    /** Relative turn below which two motions have no well-placed common point, degrees. */
+    static final double MIN_JOINT_TURN = 5;
+
+    private static double nearest(PointSet p, IntList among, double x, double y) {
+        double best = Double.POSITIVE_INFINITY;
+        for (int k = 0; k < among.size(); k++) {
+            best = Math.min(best, Math.hypot(p.x(among.get(k)) - x, p.y(among.get(k)) - y));
+        }
+        return best;
+    }
+
+    /** Per pose, the points that have a neighbour of another part, by pair key a * n + b with a < b. */
+    @SuppressWarnings("unchecked")
+    private java.util.Map<Integer, IntList>[] contacts(int[][] labels, int n) {
+        java.util.Map<Integer, IntList>[] out = new java.util.Map[2];
+        for (int pose = 0; pose < 2; pose++) {
+            out[pose] = new java.util.TreeMap<>();
+            for (int i = 0; i < labels[pose].length; i++) {
+                int a = labels[pose][i];
+                for (int j : neighbours[pose][i]) {
+                    int b = labels[pose][j];
+                    if (b != a) {
+                        out[pose].computeIfAbsent(Math.min(a, b) * n + Math.max(a, b), k -> new IntList()).add(i);
+                        break;
+                    }
+                }
+            }
+        }
+        return out;
+    }
+
+    private Result compact(int[][] labels, double[][] cost, RigidTransform[] t, boolean[] alive, int[] mapping,
+            int parts) {
+        int[] newId = new int[parts + 1];
+        int count = 0;
+        for (int k = 1; k <= parts; k++) {
+            if (alive[k]) {
+                newId[k] = ++count;
+            }
+        }
+        RigidTransform[] motions = new RigidTransform[count + 1];
+        double[] sum = new double[count + 1];
+        int[] points = new int[count + 1];
+        int explained = 0, total = 0;
+        double energy = 0;
+        int stride = parts + 1;
+        int[][] out = new int[2][];
+        for (int pose = 0; pose < 2; pose++) {
+            out[pose] = new int[labels[pose].length];
+            for (int i = 0; i < labels[pose].length; i++) {
+                int k = labels[pose][i];
+                int id = newId[k];
+                out[pose][i] = id;
+                double c = cost[pose][i * stride + k];
+                sum[id] += c * tau * tau;
+                energy += c;
+                points[id]++;
+                explained += c < 1 ? 1 : 0;
+                total++;
+            }
+        }
+        double[] residuals = new double[count + 1];
+        for (int k = 1; k <= parts; k++) {
+            if (alive[k]) {
+                motions[newId[k]] = t[k];
+                residuals[newId[k]] = Math.sqrt(sum[newId[k]] / Math.max(1, points[newId[k]]));
+            }
+        }
+        int[] finalMapping = new int[parts + 1];
+        for (int k = 1; k <= parts; k++) {
+            finalMapping[k] = mapping[k] > 0 ? newId[mapping[k]] : 0;
+        }
+        return new Result(out[0], out[1], motions, residuals, total == 0 ? 0 : explained / (double) total,
+                finalMapping, energy + mergeCost * count + brokenJoints(out, motions, count));
+    }
+
+    private static int[] members(int[] labels, int k) {
+        IntList m = new IntList();
+        for (int i = 0; i < labels.length; i++) {
+            if (labels[i] == k) {
+                m.add(i);
+            }
+        }
+        return m.toArray();
+    }
+
+    /** Up to {@link #MAX_NEIGHBOURS} nearest points within {@code radius} of each point. */
+    private static int[][] neighbourLists(PointSet p, GridIndex index, double radius) {
+        int n = p.size();
+        int[][] out = new int[n][];
+        IntList found = new IntList();
+        for (int i = 0; i < n; i++) {
+            found.clear();
+            final int self = i;
+            index.forEachWithin(p.x(i), p.y(i), radius, j -> {
+                if (j != self) {
+                    found.add(j);
+                }
+            });
+            int[] c = found.toArray();
+            if (c.length > MAX_NEIGHBOURS) {
+                c = nearestFirst(p, c, p.x(i), p.y(i), MAX_NEIGHBOURS);
+            }
+            out[i] = c;
+        }
+        return out;
+    }
+
+    /** The {@code keep} candidates closest to (x, y), by partial selection sort. */
+    private static int[] nearestFirst(PointSet p, int[] c, double x, double y, int keep) {
+        double[] d = new double[c.length];
+        for (int k = 0; k < c.length; k++) {
+            d[k] = dist2(p, c[k], x, y);
+        }
+        for (int k = 0; k < keep; k++) {
+            int m = k;
+            for (int q = k + 1; q < c.length; q++) {
+                if (d[q] < d[m] || (d[q] == d[m] && c[q] < c[m])) {
+                    m = q;
+                }
+            }
+            double td = d[k];
+            d[k] = d[m];
+            d[m] = td;
+            int tc = c[k];
+            c[k] = c[m];
+            c[m] = tc;
+        }
+        return Arrays.copyOf(c, keep);
+    }
+
+    private static double dist2(PointSet p, int i, double x, double y) {
+        double dx = p.x(i) - x, dy = p.y(i) - y;
+        return dx * dx + dy * dy;
+    }
+}

@@ -1,0 +1,68 @@
+package org.rigidparts.core;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+
+class CurveDistanceTest {
+    /** A circle of radius rad sampled every {@code step} px of arc, starting at angle {@code phase}. */
+    static PointSet circle(double rad, double step, double phase) {
+        int n = (int) Math.round(2 * Math.PI * rad / step);
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            double t = phase + 2 * Math.PI * i / n;
+            x[i] = 100 + rad * Math.cos(t);
+            y[i] = 100 + rad * Math.sin(t);
+        }
+        return new PointSet(x, y);
+    }
+
+    @Test
+    void aQueryBetweenTwoSamplesLiesOnTheCurveNotHalfASpacingAway() {
+        // samples 9 px apart; a query on the line midway between two of them
+        PointSet line = new PointSet(new double[] {0, 9, 18, 27, 36}, new double[] {0, 0, 0, 0, 0});
+        CurveDistance c = new CurveDistance(line, 20);
+        assertEquals(0, c.distance(13.5, 0), 1e-9);
+        assertEquals(2.0, c.distance(13.5, 2.0), 1e-9);
+        // the nearest sample is 4.5 px away
+        assertEquals(4.5, Math.hypot(13.5 - 9, 0), 1e-9);
+        double[] foot = new double[2];
+        c.foot(13.5, 2.0, foot);
+        assertEquals(13.5, foot[0], 1e-9);
+        assertEquals(0, foot[1], 1e-9);
+    }
+
+    @Test
+    void resamplingATracedHullLeavesASmallResidual() {
+        // the same circle traced at two different phases, as two poses of a traced hull are
+        PointSet a = circle(60, 9, 0), b = circle(60, 9, 0.07);
+        CurveDistance cb = new CurveDistance(b, 27);
+        double worstCurve = 0, worstNearest = 0;
+        for (int i = 0; i < a.size(); i++) {
+            worstCurve = Math.max(worstCurve, cb.distance(a.x(i), a.y(i)));
+            int q = cb.index().nearest(a.x(i), a.y(i));
+            worstNearest = Math.max(worstNearest, Math.hypot(b.x(q) - a.x(i), b.y(q) - a.y(i)));
+        }
+        // chord sagitta 9^2 / (8 * 60) = 0.17 px, while the nearest sample is up to 4 px away
+        assertTrue(worstCurve < 0.2, "curve distance " + worstCurve);
+        assertTrue(worstNearest > 3.5, "nearest-sample distance " + worstNearest);
+    }
+
+    @Test
+    void roughnessIsTheChordSagittaOfASmoothHull() {
+        assertEquals(0, new CurveDistance(new PointSet(new double[] {0, 5, 10, 15}, new double[] {0, 0, 0, 0}), 12)
+                .roughness(), 1e-12);
+        // a circle of radius 40 sampled every 8 px: a point lies s^2 / 8R = 0.2 px off the chord
+        // through its neighbours (2s apart): (2s)^2 / 8R = 0.8 px
+        double r = new CurveDistance(circle(40, 8, 0), 24).roughness();
+        assertEquals(16.0 * 16.0 / (8 * 40), r, 0.05);
+    }
+
+    @Test
+    void aGapWiderThanTheReachIsNotBridged() {
+        PointSet two = new PointSet(new double[] {0, 30}, new double[] {0, 0});
+        CurveDistance c = new CurveDistance(two, 10);
+        assertEquals(15, c.distance(15, 0), 1e-9);
+    }
+}

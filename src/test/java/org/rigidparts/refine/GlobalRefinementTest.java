@@ -1,0 +1,137 @@
+package org.rigidparts.refine;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.RigidTransform;
+
+/**
+ * Two bars end to end, every px of their outline a point; in pose 2 the second
+ * turns by {@code degrees} about the joint at x = 100.
+ */
+class GlobalRefinementTest {
+    static final double JOINT_X = 100;
+
+    static PointSet[] bars(double degrees, int[][] truth) {
+        int n = 0;
+        double[] x1 = new double[2000], y1 = new double[2000];
+        int[] t = new int[2000];
+        for (int bar = 1; bar <= 2; bar++) {
+            double x0 = bar == 1 ? 0 : JOINT_X, xe = bar == 1 ? JOINT_X : 200;
+            for (double x = x0; x < xe; x++) {
+                for (double y : new double[] {-10, 10}) {
+                    x1[n] = x;
+                    y1[n] = y;
+                    t[n++] = bar;
+                }
+            }
+            double end = bar == 1 ? 0 : 199;
+            for (double y = -9; y <= 9; y++) {
+                x1[n] = end;
+                y1[n] = y;
+                t[n++] = bar;
+            }
+        }
+        PointSet p1 = new PointSet(java.util.Arrays.copyOf(x1, n), java.util.Arrays.copyOf(y1, n));
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(degrees), JOINT_X, 0);
+        double[] x2 = new double[n], y2 = new double[n];
+        for (int i = 0; i < n; i++) {
+            RigidTransform m = t[i] == 1 ? RigidTransform.IDENTITY : turn;
+            x2[i] = m.applyX(p1.x(i), p1.y(i));
+            y2[i] = m.applyY(p1.x(i), p1.y(i));
+        }
+        truth[0] = java.util.Arrays.copyOf(t, n);
+        truth[1] = java.util.Arrays.copyOf(t, n);
+        return new PointSet[] {p1, new PointSet(x2, y2)};
+    }
+
+    private static GlobalRefinement refinement(PointSet[] p) {
+        return new GlobalRefinement(p[0], p[1], 1.5, 2.0, 3.0, 0.5, 5, 10, 10, 0);
+    }
+
+    @Test
+    void pointsGoToThePartWhoseMotionExplainsThem() {
+        int[][] truth = new int[2][];
+        PointSet[] p = bars(30, truth);
+        // the detection put 30 px of the second bar into the first and left some points unassigned
+        int[] l1 = truth[0].clone(), l2 = truth[1].clone();
+        for (int i = 0; i < l1.length; i++) {
+            if (p[0].x(i) >= JOINT_X && p[0].x(i) < JOINT_X + 30) {
+                l1[i] = 1;
+            }
+            if (i % 7 == 0) {
+                l1[i] = 0;
+            }
+        }
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(30), JOINT_X, 0);
+        GlobalRefinement.Result r = refinement(p).refine(l1, l2,
+                new RigidTransform[] {null, RigidTransform.IDENTITY, turn});
+        assertEquals(2, r.partCount());
+        int wrong = 0;
+        for (int i = 0; i < l1.length; i++) {
+            // near the joint both motions explain a point; judge the rest
+            if (Math.abs(p[0].x(i) - JOINT_X) > 4 && r.labels1[i] != truth[0][i]) {
+                wrong++;
+            }
+        }
+        assertEquals(0, wrong);
+        assertTrue(r.explained > 0.99, "explained " + r.explained);
+    }
+
+    @Test
+    void piecesOfOnePartMerge() {
+        int[][] truth = new int[2][];
+        PointSet[] p = bars(25, truth);
+        // the first bar came out as two parts with slightly different motions
+        int[] l1 = truth[0].clone(), l2 = truth[1].clone();
+        for (int i = 0; i < l1.length; i++) {
+            if (truth[0][i] == 2) {
+                l1[i] = 3;
+            } else if (p[0].x(i) < 50) {
+                l1[i] = 2;
+            }
+        }
+        for (int j = 0; j < l2.length; j++) {
+            l2[j] = l1[j];
+        }
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(25), JOINT_X, 0);
+        RigidTransform[] m = {null, new RigidTransform(0.004, 0.3, -0.2), new RigidTransform(-0.003, -0.2, 0.3), turn};
+        GlobalRefinement.Result r = refinement(p).refine(l1, l2, m);
+        assertEquals(2, r.partCount());
+        assertEquals(r.mapping[1], r.mapping[2]);
+        assertEquals(0, r.motions[r.mapping[1]].angleDegrees(), 0.1);
+        assertEquals(25, r.motions[r.mapping[3]].angleDegrees(), 0.1);
+    }
+
+    @Test
+    void partsTurnedTenDegreesApartStayApart() {
+        int[][] truth = new int[2][];
+        PointSet[] p = bars(10, truth);
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(10), JOINT_X, 0);
+        GlobalRefinement.Result r = refinement(p).refine(truth[0], truth[1],
+                new RigidTransform[] {null, RigidTransform.IDENTITY, turn});
+        assertEquals(2, r.partCount());
+    }
+
+    @Test
+    void aLimbMappedOntoTheWrongPlaceCostsMoreWithJoints() {
+        int[][] truth = new int[2][];
+        PointSet[] p = bars(30, truth);
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(30), JOINT_X, 0);
+        RigidTransform[] right = {null, RigidTransform.IDENTITY, turn};
+        GlobalRefinement g = refinement(p).withJointTolerance(10);
+        double withJoints = g.refine(truth[0], truth[1], right).energy;
+        double without = refinement(p).refine(truth[0], truth[1], right).energy;
+        // the right segmentation keeps its joint: no charge
+        assertEquals(without, withJoints, 0.5);
+        // the second bar turned end over end explains most of its points (the bar is nearly
+        // symmetric) but implies a joint at its far end: that is charged
+        RigidTransform flipped = turn.after(RigidTransform.rotationAbout(Math.PI, 150, 0));
+        RigidTransform[] wrong = {null, RigidTransform.IDENTITY, flipped};
+        double wrongWithout = refinement(p).refine(truth[0], truth[1], wrong).energy;
+        double wrongWith = g.refine(truth[0], truth[1], wrong).energy;
+        assertTrue(wrongWith - wrongWithout > 50, wrongWith + " vs " + wrongWithout);
+    }
+}
