@@ -1,5 +1,6 @@
 package org.rigidparts.feature;
 
+import org.rigidparts.core.Neighbourhoods;
 import org.rigidparts.core.PointSet;
 
 /**

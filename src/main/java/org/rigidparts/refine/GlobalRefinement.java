@@ -4,6 +4,7 @@ import java.util.Arrays;
 import org.rigidparts.core.CurveDistance;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.IntList;
+import org.rigidparts.core.Neighbourhoods;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.Procrustes;
 import org.rigidparts.core.RigidTransform;
@@ -62,8 +63,7 @@ public final class GlobalRefinement {
         this.poses = new PointSet[] {pose1, pose2};
         this.reach = reach;
         this.curves = new CurveDistance[] {new CurveDistance(pose1, reach), new CurveDistance(pose2, reach)};
-        this.neighbours = new int[][][] {neighbourLists(pose1, curves[0].index(), neighbourRadius),
-            neighbourLists(pose2, curves[1].index(), neighbourRadius)};
+        this.neighbours = new int[][][] {neighbourLists(pose1, neighbourRadius), neighbourLists(pose2, neighbourRadius)};
         this.tau = tau;
         this.smoothing = smoothing;
         this.mergeCost = mergeCost;
@@ -718,53 +718,16 @@ public final class GlobalRefinement {
         return m.toArray();
     }
 
-    /** Up to {@link #MAX_NEIGHBOURS} nearest points within {@code radius} of each point. */
-    private static int[][] neighbourLists(PointSet p, GridIndex index, double radius) {
-        int n = p.size();
-        int[][] out = new int[n][];
-        IntList found = new IntList();
-        for (int i = 0; i < n; i++) {
-            found.clear();
-            final int self = i;
-            index.forEachWithin(p.x(i), p.y(i), radius, j -> {
-                if (j != self) {
-                    found.add(j);
-                }
-            });
-            int[] c = found.toArray();
-            if (c.length > MAX_NEIGHBOURS) {
-                c = nearestFirst(p, c, p.x(i), p.y(i), MAX_NEIGHBOURS);
+    /** Up to {@link #MAX_NEIGHBOURS} nearest points within {@code radius} of each point, as arrays. */
+    private static int[][] neighbourLists(PointSet p, double radius) {
+        Neighbourhoods nb = Neighbourhoods.build(p, MAX_NEIGHBOURS, radius);
+        int[][] out = new int[p.size()][];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = new int[nb.count(i)];
+            for (int m = 0; m < out[i].length; m++) {
+                out[i][m] = nb.neighbour(i, m);
             }
-            out[i] = c;
         }
         return out;
-    }
-
-    /** The {@code keep} candidates closest to (x, y), by partial selection sort. */
-    private static int[] nearestFirst(PointSet p, int[] c, double x, double y, int keep) {
-        double[] d = new double[c.length];
-        for (int k = 0; k < c.length; k++) {
-            d[k] = dist2(p, c[k], x, y);
-        }
-        for (int k = 0; k < keep; k++) {
-            int m = k;
-            for (int q = k + 1; q < c.length; q++) {
-                if (d[q] < d[m] || (d[q] == d[m] && c[q] < c[m])) {
-                    m = q;
-                }
-            }
-            double td = d[k];
-            d[k] = d[m];
-            d[m] = td;
-            int tc = c[k];
-            c[k] = c[m];
-            c[m] = tc;
-        }
-        return Arrays.copyOf(c, keep);
-    }
-
-    private static double dist2(PointSet p, int i, double x, double y) {
-        double dx = p.x(i) - x, dy = p.y(i) - y;
-        return dx * dx + dy * dy;
     }
 }

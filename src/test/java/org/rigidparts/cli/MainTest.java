@@ -1,5 +1,6 @@
 package org.rigidparts.cli;
 
+import org.rigidparts.core.Neighbourhoods;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;

@@ -1,5 +1,6 @@
 package org.rigidparts.feature;
 
+import org.rigidparts.core.Neighbourhoods;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import org.junit.jupiter.api.Test;

@@ -1,14 +1,11 @@
-package org.rigidparts.feature;
+package org.rigidparts.core;
 
 import java.util.Arrays;
-import org.rigidparts.core.GridIndex;
-import org.rigidparts.core.IntList;
-import org.rigidparts.core.PointSet;
 
 /**
  * For every point, its k nearest other points within a radius, nearest
- * first, stored flat (offsets into one int array) so that the feature stages
- * never box a point.
+ * first, stored flat (offsets into one int array) so that the stages that
+ * use it (normals, FPFH, the refinement's smoothing) never box a point.
  */
 public final class Neighbourhoods {
     private final int[] start;
