@@ -79,14 +79,14 @@ public final class Segmentation {
     }
 
     /**
-     * ", explained 93%" or ", explained 71%: unreliable", empty when the share
+     * ", explained 93.2%" or ", explained 71.0%: unreliable, ...", empty when the share
      * was not measured; for one-line summaries.
      */
     public String confidenceNote() {
         if (Double.isNaN(explained)) {
             return "";
         }
-        return String.format(java.util.Locale.ROOT, ", explained %.0f%%%s", 100 * explained,
+        return String.format(java.util.Locale.ROOT, ", explained %.1f%%%s", 100 * explained,
                 reliable() ? "" : ": unreliable, check the result");
     }
 

@@ -48,7 +48,7 @@ class MainTest {
         for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png"}) {
             assertTrue(new File(dir, stem + suffix).isFile(), "missing " + stem + suffix);
         }
-        assertTrue(out().matches("(?s)sample puppet-arms-dense\\.tif: \\d+ parts, \\d+ joints, explained \\d+%, \\d+ ms.*"), out());
+        assertTrue(out().matches("(?s)sample puppet-arms-dense\\.tif: \\d+ parts, \\d+ joints, explained [\\d.]+%, \\d+ ms.*"), out());
         List<String> joints = Files.readAllLines(new File(dir, stem + "-joints.csv").toPath());
         assertTrue(joints.get(0).startsWith("joint,part_a,part_b,x1,y1,x2,y2"));
         ImagePlus labels = StackFiles.open(new File(dir, stem + "-labels.tif"));

@@ -19,10 +19,10 @@ class SegmentationTest {
     void aLowExplainedShareIsFlaggedAndSaidInTheSummary() {
         Segmentation low = withShare(0.71);
         assertFalse(low.reliable());
-        assertEquals(", explained 71%: unreliable, check the result", low.confidenceNote());
+        assertEquals(", explained 71.0%: unreliable, check the result", low.confidenceNote());
         Segmentation high = withShare(0.96);
         assertTrue(high.reliable());
-        assertEquals(", explained 96%", high.confidenceNote());
+        assertEquals(", explained 96.0%", high.confidenceNote());
     }
 
     @Test

@@ -27,25 +27,25 @@ class FeatureRegressionTest {
         return Stream.of(
                 // case, accuracy floor, right (true part count and accuracy >= 0.90)
                 Arguments.of("chain2-dense", 0.99, true),
-                Arguments.of("chain2-traced", 0.94, true),
+                Arguments.of("chain2-traced", 0.99, true),
                 Arguments.of("chain3-dense", 0.99, true),
-                Arguments.of("chain3-traced", 0.93, false),
+                Arguments.of("chain3-traced", 0.99, true),
                 Arguments.of("lamp-dense", 0.99, true),
-                Arguments.of("lamp-traced", 0.89, false),
+                Arguments.of("lamp-traced", 0.99, true),
                 Arguments.of("puppet-arms-dense", 0.99, true),
-                Arguments.of("puppet-arms-traced", 0.49, false),
-                Arguments.of("puppet-legs-dense", 0.97, true),
-                Arguments.of("puppet-legs-traced", 0.86, false),
-                Arguments.of("puppet-near-dense", 0.83, false),
-                Arguments.of("puppet-near-traced", 0.42, false),
-                Arguments.of("puppet-noise-dense", 0.98, true),
-                Arguments.of("puppet-noise-traced", 0.83, false),
-                Arguments.of("puppet-rotated-dense", 0.98, true),
-                Arguments.of("puppet-rotated-traced", 0.66, false),
+                Arguments.of("puppet-arms-traced", 0.91, true),
+                Arguments.of("puppet-legs-dense", 0.99, true),
+                Arguments.of("puppet-legs-traced", 0.94, true),
+                Arguments.of("puppet-near-dense", 0.99, true),
+                Arguments.of("puppet-near-traced", 0.51, false),
+                Arguments.of("puppet-noise-dense", 0.99, true),
+                Arguments.of("puppet-noise-traced", 0.98, true),
+                Arguments.of("puppet-rotated-dense", 0.99, true),
+                Arguments.of("puppet-rotated-traced", 0.98, true),
                 Arguments.of("puppet-strong-dense", 0.99, true),
-                Arguments.of("puppet-strong-traced", 0.24, false),
-                Arguments.of("puppet-touch-dense", 0.87, false),
-                Arguments.of("puppet-touch-traced", 0.51, false));
+                Arguments.of("puppet-strong-traced", 0.99, true),
+                Arguments.of("puppet-touch-dense", 0.90, false),
+                Arguments.of("puppet-touch-traced", 0.84, false));
     }
 
     @ParameterizedTest(name = "{0}")
