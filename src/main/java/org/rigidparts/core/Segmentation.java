@@ -25,8 +25,9 @@ public final class Segmentation {
 
     /**
      * Below this share of explained points a segmentation is flagged as
-     * unreliable. On the generated benchmark (docs/benchmarks.md) wrong
-     * segmentations mostly fall below it and right ones above.
+     * unreliable. On the generated benchmark (docs/benchmarks.md) 24 of the 30
+     * results below it are wrong; above it, 40 of 60 are right, so passing
+     * the flag is no proof.
      */
     public static final double RELIABLE_SHARE = 0.90;
 

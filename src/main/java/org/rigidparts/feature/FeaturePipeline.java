@@ -62,7 +62,6 @@ public final class FeaturePipeline {
             // Several first parts: the discovery hangs on its first part, so start again from
             // RANSAC's runners-up and keep the segmentation that explains the points best.
             for (int v = 1; v <= LrpRansac.ALTERNATIVES; v++) {
-                timer.begin("Alternative first part " + v, 0.9);
                 IterativeSegmentation alt = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
                         new FeatureDiagnostics(), timer, v, shared);
                 List<DetectedPart> found = alt.run();
@@ -74,6 +73,7 @@ public final class FeaturePipeline {
                     refined = other;
                 }
             }
+            // the runs from runners-up add their time to the discovery's own stages
             timer.begin("Refining motions", 0.95);
         }
         if (refined != null) {

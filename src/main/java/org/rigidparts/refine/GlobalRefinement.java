@@ -44,7 +44,6 @@ public final class GlobalRefinement {
     private final int[] minPart;
     private final double reach;
     private final double linkRadius;
-    private double jointTolerance;
 
     /**
      * @param tau residual at which a point counts as unexplained, px
@@ -70,16 +69,6 @@ public final class GlobalRefinement {
         this.minPart = new int[] {minPart1, minPart2};
     }
 
-    /**
-     * Lets the energy charge for joints that do not hold (see
-     * {@link Result#energy}): how far apart, px, the two parts may carry the
-     * place where they touch. 0, the default, turns the charge off.
-     */
-    public GlobalRefinement withJointTolerance(double tolerance) {
-        this.jointTolerance = tolerance;
-        return this;
-    }
-
     /** What the refinement ends with. Labels are 1..parts; motions and residuals are indexed by label. */
     public static final class Result {
         public final int[] labels1;
@@ -92,9 +81,9 @@ public final class GlobalRefinement {
         /** For each label given to {@link #refine}, the label it ended in, 0 when dissolved. */
         public final int[] mapping;
         /**
-         * What the segmentation costs: every point's cost under its own part,
-         * the merge cost for every part and, when asked for, the cost of broken
-         * joints. Lower is better; it compares segmentations of the same pair.
+         * What the segmentation costs: every point's cost under its own part
+         * plus the merge cost for every part. Lower is better; it compares
+         * segmentations of the same pair.
          */
         public final double energy;
 
@@ -580,89 +569,6 @@ public final class GlobalRefinement {
         return t;
     }
 
-    /**
-     * The cost of joints that do not hold. Parts that touch in both poses are
-     * taken to be joined. Where two motions turn against each other they have
-     * one common point, the joint they imply; it must lie where the parts
-     * touch in pose 1, and the motions must carry it to where they touch in
-     * pose 2. A miss up to the joint tolerance is free (the hull passes a
-     * disc radius or so from the joint's centre); beyond, the charge grows
-     * to full at twice the tolerance. A segmentation that explains
-     * points by mapping a limb onto another limb breaks its joints; the right
-     * one does not. A broken joint costs as if half the smaller part's points
-     * were unexplained.
-     */
-    private double brokenJoints(int[][] labels, RigidTransform[] motions, int count) {
-        if (!(jointTolerance > 0)) {
-            return 0;
-        }
-        int n = count + 1;
-        java.util.Map<Integer, IntList>[] contacts = contacts(labels, n);
-        int[] size = new int[n];
-        for (int[] l : labels) {
-            for (int v : l) {
-                size[v]++;
-            }
-        }
-        double penalty = 0;
-        for (java.util.Map.Entry<Integer, IntList> e : contacts[0].entrySet()) {
-            IntList in2 = contacts[1].get(e.getKey());
-            if (in2 == null) {
-                continue;
-            }
-            int a = e.getKey() / n, b = e.getKey() % n;
-            IntList in1 = e.getValue();
-            double[] pivot = RigidTransform.commonPoint(motions[a], motions[b], Math.toRadians(MIN_JOINT_TURN));
-            double miss;
-            if (pivot == null) {
-                // the parts move alike: the joint holds where they touch
-                miss = Double.POSITIVE_INFINITY;
-                for (int k = 0; k < in1.size(); k++) {
-                    double x = poses[0].x(in1.get(k)), y = poses[0].y(in1.get(k));
-                    miss = Math.min(miss, Math.hypot(motions[a].applyX(x, y) - motions[b].applyX(x, y),
-                            motions[a].applyY(x, y) - motions[b].applyY(x, y)));
-                }
-            } else {
-                double qx = motions[a].applyX(pivot[0], pivot[1]), qy = motions[a].applyY(pivot[0], pivot[1]);
-                miss = Math.max(nearest(poses[0], in1, pivot[0], pivot[1]), nearest(poses[1], in2, qx, qy));
-            }
-            double d = Math.max(0, miss - jointTolerance) / jointTolerance;
-            penalty += Math.min(1.0, d) * 0.5 * Math.min(size[a], size[b]);
-        }
-        return penalty;
-    }
-
-    /** Relative turn below which two motions have no well-placed common point, degrees. */
-    static final double MIN_JOINT_TURN = 5;
-
-    private static double nearest(PointSet p, IntList among, double x, double y) {
-        double best = Double.POSITIVE_INFINITY;
-        for (int k = 0; k < among.size(); k++) {
-            best = Math.min(best, Math.hypot(p.x(among.get(k)) - x, p.y(among.get(k)) - y));
-        }
-        return best;
-    }
-
-    /** Per pose, the points that have a neighbour of another part, by pair key a * n + b with a < b. */
-    @SuppressWarnings("unchecked")
-    private java.util.Map<Integer, IntList>[] contacts(int[][] labels, int n) {
-        java.util.Map<Integer, IntList>[] out = new java.util.Map[2];
-        for (int pose = 0; pose < 2; pose++) {
-            out[pose] = new java.util.TreeMap<>();
-            for (int i = 0; i < labels[pose].length; i++) {
-                int a = labels[pose][i];
-                for (int j : neighbours[pose][i]) {
-                    int b = labels[pose][j];
-                    if (b != a) {
-                        out[pose].computeIfAbsent(Math.min(a, b) * n + Math.max(a, b), k -> new IntList()).add(i);
-                        break;
-                    }
-                }
-            }
-        }
-        return out;
-    }
-
     private Result compact(int[][] labels, double[][] cost, RigidTransform[] t, boolean[] alive, int[] mapping,
             int parts) {
         int[] newId = new int[parts + 1];
@@ -705,7 +611,7 @@ public final class GlobalRefinement {
             finalMapping[k] = mapping[k] > 0 ? newId[mapping[k]] : 0;
         }
         return new Result(out[0], out[1], motions, residuals, total == 0 ? 0 : explained / (double) total,
-                finalMapping, energy + mergeCost * count + brokenJoints(out, motions, count));
+                finalMapping, energy + mergeCost * count);
     }
 
     private static int[] members(int[] labels, int k) {

@@ -49,7 +49,7 @@ class BenchmarkCatalogTest {
     }
 
     @Test
-    void hardPairsTouchWhereTheObjectAllowsIt() {
+    void partsTouchInEveryHardPair() {
         int hard = 0, touching = 0;
         for (CaseSpec c : cases) {
             if (BenchmarkCatalog.tierOf(c.name()) != BenchmarkCatalog.Tier.HARD || c.sampling() != Sampling.DENSE) {
@@ -63,7 +63,6 @@ class BenchmarkCatalogTest {
             }
             assertTrue(c.specks > 0, c.name() + " has no noise specks");
         }
-        // two-part chains cannot fold onto themselves within the joint limits; all others touch
-        assertTrue(touching >= hard - 2, touching + " of " + hard + " hard pairs touch");
+        assertEquals(hard, touching, touching + " of " + hard + " hard pairs touch");
     }
 }

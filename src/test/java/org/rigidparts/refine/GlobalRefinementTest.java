@@ -114,24 +114,4 @@ class GlobalRefinementTest {
                 new RigidTransform[] {null, RigidTransform.IDENTITY, turn});
         assertEquals(2, r.partCount());
     }
-
-    @Test
-    void aLimbMappedOntoTheWrongPlaceCostsMoreWithJoints() {
-        int[][] truth = new int[2][];
-        PointSet[] p = bars(30, truth);
-        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(30), JOINT_X, 0);
-        RigidTransform[] right = {null, RigidTransform.IDENTITY, turn};
-        GlobalRefinement g = refinement(p).withJointTolerance(10);
-        double withJoints = g.refine(truth[0], truth[1], right).energy;
-        double without = refinement(p).refine(truth[0], truth[1], right).energy;
-        // the right segmentation keeps its joint: no charge
-        assertEquals(without, withJoints, 0.5);
-        // the second bar turned end over end explains most of its points (the bar is nearly
-        // symmetric) but implies a joint at its far end: that is charged
-        RigidTransform flipped = turn.after(RigidTransform.rotationAbout(Math.PI, 150, 0));
-        RigidTransform[] wrong = {null, RigidTransform.IDENTITY, flipped};
-        double wrongWithout = refinement(p).refine(truth[0], truth[1], wrong).energy;
-        double wrongWith = g.refine(truth[0], truth[1], wrong).energy;
-        assertTrue(wrongWith - wrongWithout > 50, wrongWith + " vs " + wrongWithout);
-    }
 }
