@@ -50,4 +50,15 @@ public final class IntList {
     public int[] toArray() {
         return Arrays.copyOf(data, size);
     }
+
+    /** The indices i, ascending, at which {@code values[i] == value}: the points with one label, say. */
+    public static int[] indicesOf(int[] values, int value) {
+        IntList out = new IntList();
+        for (int i = 0; i < values.length; i++) {
+            if (values[i] == value) {
+                out.add(i);
+            }
+        }
+        return out.toArray();
+    }
 }

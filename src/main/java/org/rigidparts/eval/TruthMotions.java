@@ -29,7 +29,7 @@ public final class TruthMotions {
         RigidTransform[] m = new RigidTransform[max + 1];
         Icp icp = new Icp(50, Math.max(1.0, resolution), 0.1);
         for (int part = 1; part <= max; part++) {
-            int[] a = members(labels1, part), b = members(labels2, part);
+            int[] a = IntList.indicesOf(labels1, part), b = IntList.indicesOf(labels2, part);
             if (a.length < 3 || b.length < 3) {
                 continue;
             }
@@ -51,15 +51,6 @@ public final class TruthMotions {
         return new TruthMotions(m);
     }
 
-    private static int[] members(int[] labels, int part) {
-        IntList out = new IntList();
-        for (int i = 0; i < labels.length; i++) {
-            if (labels[i] == part) {
-                out.add(i);
-            }
-        }
-        return out.toArray();
-    }
 
     /** The motion of true part {@code label}, or null. */
     public RigidTransform of(int label) {

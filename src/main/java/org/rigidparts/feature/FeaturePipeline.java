@@ -2,6 +2,7 @@ package org.rigidparts.feature;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.rigidparts.core.IntList;
 import org.rigidparts.core.CurveDistance;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.Icp;
@@ -137,7 +138,7 @@ public final class FeaturePipeline {
             if (parent == 0 || child == 0 || parent == child || !seen.add(pairKey(parent, child))) {
                 continue;
             }
-            double reachOfChild = PreparedPair.gyration(o1.subset(members(res.labels1, child)));
+            double reachOfChild = PreparedPair.gyration(o1.subset(IntList.indicesOf(res.labels1, child)));
             double[] pivot = JointEstimator.pivot(res.motions[parent], res.motions[child],
                     new double[] {p.joint[0], p.joint[1]}, reachOfChild);
             double px = pivot != null ? pivot[0] : p.joint[0], py = pivot != null ? pivot[1] : p.joint[1];
@@ -190,15 +191,6 @@ public final class FeaturePipeline {
         return c;
     }
 
-    private static int[] members(int[] labels, int k) {
-        org.rigidparts.core.IntList m = new org.rigidparts.core.IntList();
-        for (int i = 0; i < labels.length; i++) {
-            if (labels[i] == k) {
-                m.add(i);
-            }
-        }
-        return m.toArray();
-    }
 
     /**
      * Only the first stages: the reciprocal feature matches between the two

@@ -47,7 +47,7 @@ public final class DebugOverlay {
         for (int pose = 1; pose <= 2; pose++) {
             PointSet pts = s.points(pose);
             for (Part part : s.parts()) {
-                int[] members = members(s.labels(pose), part.id());
+                int[] members = IntList.indicesOf(s.labels(pose), part.id());
                 if (members.length < 2) {
                     continue;
                 }
@@ -68,7 +68,7 @@ public final class DebugOverlay {
                 max = Math.max(max, l);
             }
             for (int leaf = 1; leaf <= max; leaf++) {
-                int[] members = members(leaves, leaf);
+                int[] members = IntList.indicesOf(leaves, leaf);
                 if (members.length < 3) {
                     continue;
                 }
@@ -109,13 +109,4 @@ public final class DebugOverlay {
         overlay.add(roi);
     }
 
-    private static int[] members(int[] labels, int id) {
-        IntList out = new IntList();
-        for (int i = 0; i < labels.length; i++) {
-            if (labels[i] == id) {
-                out.add(i);
-            }
-        }
-        return out.toArray();
-    }
 }

@@ -210,7 +210,7 @@ public final class GlobalRefinement {
 
     /** Whether some pose-1 point of a lies within the link radius of one of b. */
     private boolean near(int[] labels1, int a, int b) {
-        int[] mb = members(labels1, b);
+        int[] mb = IntList.indicesOf(labels1, b);
         if (mb.length == 0) {
             return false;
         }
@@ -254,7 +254,7 @@ public final class GlobalRefinement {
     }
 
     private CurveDistance curveOf(int pose, int[] labels, int k) {
-        int[] m = members(labels, k);
+        int[] m = IntList.indicesOf(labels, k);
         return m.length == 0 ? null : new CurveDistance(poses[pose].subset(m), reach);
     }
 
@@ -523,7 +523,7 @@ public final class GlobalRefinement {
      * to be sampled.
      */
     private RigidTransform refit(int k, int[][] labels, RigidTransform start) {
-        return refit(members(labels[0], k), members(labels[1], k), start);
+        return refit(IntList.indicesOf(labels[0], k), IntList.indicesOf(labels[1], k), start);
     }
 
     private RigidTransform refit(int[] m1, int[] m2, RigidTransform start) {
@@ -614,15 +614,6 @@ public final class GlobalRefinement {
                 finalMapping, energy + mergeCost * count);
     }
 
-    private static int[] members(int[] labels, int k) {
-        IntList m = new IntList();
-        for (int i = 0; i < labels.length; i++) {
-            if (labels[i] == k) {
-                m.add(i);
-            }
-        }
-        return m.toArray();
-    }
 
     /** Up to {@link #MAX_NEIGHBOURS} nearest points within {@code radius} of each point, as arrays. */
     private static int[][] neighbourLists(PointSet p, double radius) {
