@@ -18,12 +18,14 @@ import org.rigidparts.core.RigidTransform;
  * the labels settle.
  *
  * <p>A point's cost for a part is its point-to-curve residual under the
- * part's motion, squared and truncated at tau and scaled to [0, 1]: a point
- * no motion explains costs 1 whichever part it joins. The labelling
- * minimises the sum of these costs plus {@code smoothing} times the share of
- * a point's neighbours with another label (iterated conditional modes).
- * Merging two parts costs the rise in total cost; it happens when that rise
- * is below {@code mergeCost}, the price of keeping a part.
+ * part's motion, squared and truncated at tau and scaled to [0, 1], measured
+ * against the other pose's points of that part, so that the two poses'
+ * labels agree: a point no motion explains costs 1 whichever part it joins.
+ * The labelling minimises the sum of these costs plus {@code smoothing}
+ * times the share of a point's neighbours with another label (iterated
+ * conditional modes). Two parts that move alike are fitted together and
+ * merged when that raises the total cost by less than {@code mergeCost}, the
+ * price of keeping a part, or by only a little per point (see rises).
  */
 public final class GlobalRefinement {
     /** Rounds of labelling, refitting and merging at most. */
