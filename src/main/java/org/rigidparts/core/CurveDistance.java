@@ -15,6 +15,7 @@ public final class CurveDistance {
     /** The two curve neighbours of each point, -1 where there is none. */
     private final int[] left;
     private final int[] right;
+    private final double reach;
 
     /**
      * @param reach how far a curve neighbour may be, px: a gap wider than this
@@ -22,6 +23,7 @@ public final class CurveDistance {
      */
     public CurveDistance(PointSet points, double reach) {
         this.points = points;
+        this.reach = reach;
         this.index = new GridIndex(points, Math.max(1.0, reach / 2));
         int n = points.size();
         left = new int[n];
@@ -70,6 +72,34 @@ public final class CurveDistance {
             return Double.POSITIVE_INFINITY;
         }
         return Math.sqrt(footDistance2(q, x, y, null));
+    }
+
+    /**
+     * As {@link #distance}, but +infinity whenever the distance exceeds
+     * {@code cap}. Far queries are answered from a few grid cells: a curve
+     * segment is never longer than the reach, so no sample within
+     * {@code cap + reach} means no curve within {@code cap}.
+     */
+    public double distanceAtMost(double x, double y, double cap) {
+        int q = index.nearestWithin(x, y, cap + reach);
+        if (q < 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double d = Math.sqrt(footDistance2(q, x, y, null));
+        return d <= cap ? d : Double.POSITIVE_INFINITY;
+    }
+
+    /**
+     * As {@link #foot}, for a query that counts only when the curve lies
+     * within {@code cap}: returns -1, and leaves {@code foot} alone, when no
+     * sample lies within {@code cap + reach}.
+     */
+    public int footWithin(double x, double y, double cap, double[] foot) {
+        int q = index.nearestWithin(x, y, cap + reach);
+        if (q >= 0) {
+            footDistance2(q, x, y, foot);
+        }
+        return q;
     }
 
     /**

@@ -90,6 +90,37 @@ public final class GridIndex {
 
     /** Index of the nearest point other than {@code exclude}, or -1 when there is none. */
     public int nearestExcluding(double qx, double qy, int exclude) {
+        return search(qx, qy, exclude, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * Index of the nearest point within {@code maxDistance} (inclusive) of
+     * (qx, qy), or -1 when there is none. The same answer as {@link #nearest}
+     * whenever that point is close enough, but a query far from every point
+     * looks at a few cells only instead of widening its ring across the grid.
+     */
+    public int nearestWithin(double qx, double qy, double maxDistance) {
+        int i = search(qx, qy, -1, maxDistance);
+        if (i >= 0) {
+            double dx = points.x(i) - qx, dy = points.y(i) - qy;
+            if (dx * dx + dy * dy > maxDistance * maxDistance) {
+                return -1;
+            }
+        }
+        return i;
+    }
+
+    /** True when some point lies within {@code radius} (inclusive) of (qx, qy). */
+    public boolean anyWithin(double qx, double qy, double radius) {
+        return nearestWithin(qx, qy, radius) >= 0;
+    }
+
+    /**
+     * The ring search behind the nearest queries: rings of cells around the
+     * query's cell, widened until the best point found is closer than any
+     * unvisited cell, or until every cell within {@code maxDistance} was seen.
+     */
+    private int search(double qx, double qy, int exclude, double maxDistance) {
         if (items.length == 0 || (items.length == 1 && exclude == items[0])) {
             return -1;
         }
@@ -99,6 +130,10 @@ public final class GridIndex {
         int rStart = Math.max(0, Math.max(Math.max(-cx, cx - (nx - 1)), Math.max(-cy, cy - (ny - 1))));
         int rEnd = Math.max(Math.max(Math.abs(cx), Math.abs(cx - (nx - 1))),
                 Math.max(Math.abs(cy), Math.abs(cy - (ny - 1))));
+        if (maxDistance < Double.POSITIVE_INFINITY) {
+            // a point in ring r is at least (r - 1) cells away
+            rEnd = (int) Math.min(rEnd, Math.floor(maxDistance / cellSize) + 1);
+        }
         int best = -1;
         double bestD2 = Double.POSITIVE_INFINITY;
         for (int r = rStart; r <= rEnd; r++) {

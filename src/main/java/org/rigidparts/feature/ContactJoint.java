@@ -18,11 +18,9 @@ final class ContactJoint {
     static double[] estimate(PointSet cluster, PointSet part, GridIndex partIndex, double radius) {
         double sx = 0, sy = 0;
         int count = 0;
-        double r2 = radius * radius;
         for (int i = 0; i < cluster.size(); i++) {
-            int j = partIndex.nearest(cluster.x(i), cluster.y(i));
-            double dx = part.x(j) - cluster.x(i), dy = part.y(j) - cluster.y(i);
-            if (dx * dx + dy * dy <= r2) {
+            int j = partIndex.nearestWithin(cluster.x(i), cluster.y(i), radius);
+            if (j >= 0) {
                 sx += 0.5 * (part.x(j) + cluster.x(i));
                 sy += 0.5 * (part.y(j) + cluster.y(i));
                 count++;

@@ -210,9 +210,9 @@ final class LinkedPartSearch {
             }
             double x = t.applyX(src.points.x(i), src.points.y(i));
             double y = t.applyY(src.points.x(i), src.points.y(i));
-            int j = dst.index.nearest(x, y);
-            double dx = dst.points.x(j) - x, dy = dst.points.y(j) - y;
-            e += w[i] * Math.min(dx * dx + dy * dy, c2);
+            int j = dst.index.nearestWithin(x, y, cut);
+            double dx = j < 0 ? 0 : dst.points.x(j) - x, dy = j < 0 ? 0 : dst.points.y(j) - y;
+            e += w[i] * (j < 0 ? c2 : Math.min(dx * dx + dy * dy, c2));
         }
         return e;
     }

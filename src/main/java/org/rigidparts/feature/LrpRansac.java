@@ -291,13 +291,10 @@ final class LrpRansac {
     private double quickOverlap(Subset src, Subset dst, RigidTransform t) {
         int n = src.size();
         int stride = Math.max(1, n / 200);
-        double tau2 = tau * tau;
         int hits = 0;
         for (int i = 0; i < n; i += stride) {
             double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
-            int j = dst.index.nearest(x, y);
-            double dx = dst.points.x(j) - x, dy = dst.points.y(j) - y;
-            hits += dx * dx + dy * dy <= tau2 ? 1 : 0;
+            hits += dst.index.anyWithin(x, y, tau) ? 1 : 0;
         }
         return hits * (double) n / ((n + stride - 1) / stride);
     }

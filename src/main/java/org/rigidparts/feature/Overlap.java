@@ -68,11 +68,8 @@ final class Overlap {
         PointSet moved = new PointSet(mx, my);
         GridIndex movedIndex = new GridIndex(moved, Math.max(1.0, tau));
         boolean[] mask = new boolean[d.size()];
-        double tau2 = tau * tau;
         for (int j = 0; j < d.size(); j++) {
-            int i = movedIndex.nearest(d.points.x(j), d.points.y(j));
-            double dx = moved.x(i) - d.points.x(j), dy = moved.y(i) - d.points.y(j);
-            mask[j] = dx * dx + dy * dy <= tau2;
+            mask[j] = movedIndex.anyWithin(d.points.x(j), d.points.y(j), tau);
         }
         return mask;
     }
@@ -124,11 +121,8 @@ final class Overlap {
         PointSet restPoints = s.points.subset(rest.toArray());
         GridIndex restIndex = new GridIndex(restPoints, Math.max(1.0, delta));
         IntList out = new IntList();
-        double d2 = delta * delta;
         for (int k : kept) {
-            int j = restIndex.nearest(s.points.x(k), s.points.y(k));
-            double dx = restPoints.x(j) - s.points.x(k), dy = restPoints.y(j) - s.points.y(k);
-            if (dx * dx + dy * dy > d2) {
+            if (!restIndex.anyWithin(s.points.x(k), s.points.y(k), delta)) {
                 out.add(k);
             }
         }
@@ -137,12 +131,9 @@ final class Overlap {
 
     private static boolean[] within(PointSet src, RigidTransform t, Subset d, double tau) {
         boolean[] mask = new boolean[src.size()];
-        double tau2 = tau * tau;
         for (int i = 0; i < src.size(); i++) {
             double x = t.applyX(src.x(i), src.y(i)), y = t.applyY(src.x(i), src.y(i));
-            int j = d.index.nearest(x, y);
-            double dx = d.points.x(j) - x, dy = d.points.y(j) - y;
-            mask[i] = dx * dx + dy * dy <= tau2;
+            mask[i] = d.index.anyWithin(x, y, tau);
         }
         return mask;
     }

@@ -72,9 +72,9 @@ final class PatchAlignment {
                     for (int k = 0; k < patch.length && sum < worst; k++) {
                         double x = src.points.x(patch[k]), y = src.points.y(patch[k]);
                         double mx = c * x - sn * y + tx, my = sn * x + c * y + ty;
-                        int q = dst.index.nearest(mx, my);
-                        double dx = dst.points.x(q) - mx, dy = dst.points.y(q) - my;
-                        sum += Math.min(dx * dx + dy * dy, tau2);
+                        int q = dst.index.nearestWithin(mx, my, tau);
+                        double dx = q < 0 ? 0 : dst.points.x(q) - mx, dy = q < 0 ? 0 : dst.points.y(q) - my;
+                        sum += q < 0 ? tau2 : Math.min(dx * dx + dy * dy, tau2);
                     }
                     if (sum < worst) {
                         insert(cost, hyp, s * PER_SEED, sum, new RigidTransform(angle, tx, ty));

@@ -19,7 +19,6 @@ final class RobustAlign {
         int n = src.size();
         double[] ax = new double[n], ay = new double[n], bx = new double[n], by = new double[n], ww = new double[n];
         for (double cut : new double[] {3 * tau, 2 * tau, 1.5 * tau, tau}) {
-            double c2 = cut * cut;
             for (int it = 0; it < 10; it++) {
                 int m = 0;
                 for (int i = 0; i < n; i++) {
@@ -27,9 +26,8 @@ final class RobustAlign {
                         continue;
                     }
                     double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
-                    int j = dst.index.nearest(x, y);
-                    double dx = dst.points.x(j) - x, dy = dst.points.y(j) - y;
-                    if (dx * dx + dy * dy <= c2) {
+                    int j = dst.index.nearestWithin(x, y, cut);
+                    if (j >= 0) {
                         ax[m] = src.points.x(i);
                         ay[m] = src.points.y(i);
                         bx[m] = dst.points.x(j);

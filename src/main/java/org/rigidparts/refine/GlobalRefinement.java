@@ -218,13 +218,10 @@ public final class GlobalRefinement {
         }
         PointSet pb = poses[0].subset(mb);
         GridIndex ib = new GridIndex(pb, Math.max(1.0, linkRadius));
-        double r2 = linkRadius * linkRadius;
         PointSet p = poses[0];
         for (int i = 0; i < labels1.length; i++) {
             if (labels1[i] == a) {
-                int q = ib.nearest(p.x(i), p.y(i));
-                double dx = pb.x(q) - p.x(i), dy = pb.y(q) - p.y(i);
-                if (dx * dx + dy * dy <= r2) {
+                if (ib.anyWithin(p.x(i), p.y(i), linkRadius)) {
                     return true;
                 }
             }
@@ -261,8 +258,8 @@ public final class GlobalRefinement {
     }
 
     private double cost(CurveDistance target, double x, double y, RigidTransform m) {
-        double e = target.distance(m.applyX(x, y), m.applyY(x, y));
-        return Math.min(e * e, tau * tau) / (tau * tau);
+        double e = target.distanceAtMost(m.applyX(x, y), m.applyY(x, y), tau);
+        return e < tau ? e * e / (tau * tau) : 1.0;
     }
 
     /** Points without a part join the one whose motion explains them best against the whole other pose. */
@@ -543,8 +540,8 @@ public final class GlobalRefinement {
             int used = 0;
             for (int i = 0; i < a.size(); i++) {
                 double x = t.applyX(a.x(i), a.y(i)), y = t.applyY(a.x(i), a.y(i));
-                cb.foot(x, y, foot);
-                double d = Math.hypot(foot[0] - x, foot[1] - y);
+                double d = cb.footWithin(x, y, gate, foot) < 0 ? Double.POSITIVE_INFINITY
+                        : Math.hypot(foot[0] - x, foot[1] - y);
                 ax[used] = a.x(i);
                 ay[used] = a.y(i);
                 bx[used] = foot[0];
@@ -554,8 +551,8 @@ public final class GlobalRefinement {
             RigidTransform inv = t.inverse();
             for (int j = 0; j < b.size(); j++) {
                 double x = inv.applyX(b.x(j), b.y(j)), y = inv.applyY(b.x(j), b.y(j));
-                ca.foot(x, y, foot);
-                double d = Math.hypot(foot[0] - x, foot[1] - y);
+                double d = ca.footWithin(x, y, gate, foot) < 0 ? Double.POSITIVE_INFINITY
+                        : Math.hypot(foot[0] - x, foot[1] - y);
                 ax[used] = foot[0];
                 ay[used] = foot[1];
                 bx[used] = b.x(j);

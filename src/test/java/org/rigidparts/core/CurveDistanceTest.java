@@ -34,6 +34,23 @@ class CurveDistanceTest {
     }
 
     @Test
+    void cappedDistanceAgreesBelowTheCapAndIsInfiniteAbove() {
+        PointSet ring = circle(60, 8, 0.3);
+        CurveDistance c = new CurveDistance(ring, 24);
+        java.util.Random r = new java.util.Random(7);
+        for (int t = 0; t < 500; t++) {
+            double x = r.nextDouble() * 300 - 50, y = r.nextDouble() * 300 - 50, cap = r.nextDouble() * 20;
+            double d = c.distance(x, y);
+            double capped = c.distanceAtMost(x, y, cap);
+            if (d <= cap) {
+                assertEquals(d, capped, 1e-12);
+            } else {
+                assertEquals(Double.POSITIVE_INFINITY, capped);
+            }
+        }
+    }
+
+    @Test
     void resamplingATracedHullLeavesASmallResidual() {
         // the same circle traced at two different phases, as two poses of a traced hull are
         PointSet a = circle(60, 9, 0), b = circle(60, 9, 0.07);

@@ -39,6 +39,24 @@ class GridIndexTest {
     }
 
     @Test
+    void boundedNearestIsTheNearestWhenCloseEnoughAndNoneOtherwise() {
+        PointSet p = random(400, 4, 300);
+        Random q = new Random(5);
+        for (double cell : new double[] {1, 7, 40}) {
+            GridIndex index = new GridIndex(p, cell);
+            for (int t = 0; t < 400; t++) {
+                double x = q.nextDouble() * 900 - 300, y = q.nextDouble() * 900 - 300;
+                double limit = q.nextDouble() * 30;
+                int nearest = index.nearest(x, y);
+                boolean close = d2(p, nearest, x, y) <= limit * limit;
+                int bounded = index.nearestWithin(x, y, limit);
+                assertEquals(close ? nearest : -1, bounded, "cell " + cell);
+                assertEquals(close, index.anyWithin(x, y, limit));
+            }
+        }
+    }
+
+    @Test
     void nearestExcludingSkipsTheQueryPoint() {
         PointSet p = new PointSet(new double[] {0, 5, 20}, new double[] {0, 0, 0});
         GridIndex index = new GridIndex(p, 2);
