@@ -13,7 +13,7 @@ final class OptionFlags {
             "joint-neighbours", "adjacency-radius", "normal-neighbours", "normal-radius", "feature-neighbours",
             "feature-radius", "layout", "bins", "distance", "unique", "orient-normals", "ransac-overlap",
             "ransac-confidence", "ransac-iterations", "joint-overlap", "min-weight", "rotation", "min-part",
-            "largest-only", "erode", "refine", "patches", "thesis"));
+            "largest-only", "erode", "refine", "patches", "working-points", "thesis"));
 
     static final String HELP = String.join("\n",
             "Parameters (see docs/parameters.md; distances in px, 'auto' derives them from the resolution):",
@@ -53,8 +53,10 @@ final class OptionFlags {
             "                           merge parts at the end (default true)",
             "  --patches true|false     add motion hypotheses from aligned hull patches to RANSAC's",
             "                           (default true)",
+            "  --working-points N|all   thin each pose to at most N evenly spread points for the feature",
+            "                           search, then label every point (default 1000)",
             "  --thesis true            the thesis's own choices: largest cluster, no erosion, greedy rotation,",
-            "                           no patch hypotheses, no refinement");
+            "                           no patch hypotheses, no refinement, all points");
 
     private OptionFlags() {
     }
@@ -161,6 +163,10 @@ final class OptionFlags {
             }
             if (a.options.containsKey("patches")) {
                 b.patchHypotheses(bool(a, "patches"));
+            }
+            if (a.options.containsKey("working-points")) {
+                String v = a.get("working-points", "all");
+                b.workingPoints(v.equalsIgnoreCase("all") ? 0 : (int) a.getLong("working-points", 0));
             }
         } catch (IllegalArgumentException e) {
             throw new Args.UsageException(capitalize(e.getMessage()) + ".");

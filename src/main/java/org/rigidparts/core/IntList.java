@@ -61,4 +61,13 @@ public final class IntList {
         }
         return out.toArray();
     }
+
+    /** 0, 1, ..., n - 1: every index of a set of n points. */
+    public static int[] range(int n) {
+        int[] a = new int[n];
+        for (int i = 0; i < n; i++) {
+            a[i] = i;
+        }
+        return a;
+    }
 }

@@ -40,11 +40,7 @@ public final class Moments {
     }
 
     public static Moments of(PointSet p) {
-        int[] all = new int[p.size()];
-        for (int i = 0; i < all.length; i++) {
-            all[i] = i;
-        }
-        return of(p, all);
+        return of(p, IntList.range(p.size()));
     }
 
     public double centroidX() {

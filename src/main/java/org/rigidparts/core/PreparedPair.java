@@ -13,8 +13,11 @@ public final class PreparedPair {
     private final PointSet object1;
     private final PointSet object2;
     private final double resolution;
+    /** The pair before thinning, or null when this is it. */
+    private final PreparedPair full;
 
-    private PreparedPair(PointSet input1, PointSet input2, int[] kept1, int[] kept2, double resolution) {
+    private PreparedPair(PointSet input1, PointSet input2, int[] kept1, int[] kept2, double resolution,
+            PreparedPair full) {
         this.input1 = input1;
         this.input2 = input2;
         this.kept1 = kept1;
@@ -22,6 +25,7 @@ public final class PreparedPair {
         this.object1 = input1.subset(kept1);
         this.object2 = input2.subset(kept2);
         this.resolution = resolution;
+        this.full = full;
     }
 
     /**
@@ -42,10 +46,58 @@ public final class PreparedPair {
         double radius = options.growRadius(r);
         int[] k1 = NoiseFilter.keep(pose1, radius, options.noiseKeepFraction());
         int[] k2 = NoiseFilter.keep(pose2, radius, options.noiseKeepFraction());
-        PreparedPair p = new PreparedPair(pose1, pose2, k1, k2, r);
+        PreparedPair p = new PreparedPair(pose1, pose2, k1, k2, r, null);
         checkCount(p.object1, 1, options.minPoints(), " after noise removal");
         checkCount(p.object2, 2, options.minPoints(), " after noise removal");
         return p;
+    }
+
+    /**
+     * This pair with each pose thinned to at most {@code maxPoints} evenly
+     * spread object points (see {@link Thinning}); itself when both poses are
+     * that small already or {@code maxPoints} is 0. Both poses are thinned at
+     * one spacing, so they stay sampled alike; the resolution is then
+     * estimated again on the thinned poses, and everything derived from it
+     * follows. {@link #inputLabels} gives every cleaned point the label of its
+     * nearest working point.
+     */
+    public PreparedPair thinned(int maxPoints) {
+        int most = Math.max(object1.size(), object2.size());
+        if (maxPoints <= 0 || most <= maxPoints) {
+            return this;
+        }
+        // a hull of n points at spacing r is about n r long: this spacing leaves about maxPoints
+        double spacing = resolution * most / maxPoints;
+        int[] w1 = null, w2 = null;
+        for (int round = 0; round < 8; round++) {
+            w1 = Thinning.poissonDisc(object1, spacing);
+            w2 = Thinning.poissonDisc(object2, spacing);
+            int got = Math.max(w1.length, w2.length);
+            if (got <= maxPoints) {
+                break;
+            }
+            spacing *= 1.05 * got / maxPoints;
+        }
+        int[] k1 = new int[w1.length], k2 = new int[w2.length];
+        for (int k = 0; k < w1.length; k++) {
+            k1[k] = kept1[w1[k]];
+        }
+        for (int k = 0; k < w2.length; k++) {
+            k2[k] = kept2[w2[k]];
+        }
+        double r = Math.max(Resolution.medianNearestNeighbourDistance(input1.subset(k1)),
+                Resolution.medianNearestNeighbourDistance(input2.subset(k2)));
+        return new PreparedPair(input1, input2, k1, k2, r > 0 ? r : spacing, this);
+    }
+
+    /** True when this pair works on a thinned subset of the object points. */
+    public boolean isThinned() {
+        return full != null;
+    }
+
+    /** The resolution of the input poses, before any thinning. */
+    public double inputResolution() {
+        return full != null ? full.resolution : resolution;
     }
 
     private static void checkCount(PointSet p, int pose, int min, String when) {
@@ -93,8 +145,37 @@ public final class PreparedPair {
         return p.size() == 0 ? 0 : Math.sqrt(s / p.size());
     }
 
-    /** Spreads labels given per object point to labels per input point (noise = 0). */
+    /** The pair before thinning; itself when it was not thinned. */
+    public PreparedPair full() {
+        return full != null ? full : this;
+    }
+
+    /**
+     * Labels per working point spread to every object point of {@link #full}:
+     * each takes the label of its nearest working point.
+     */
+    public int[] fullLabels(int pose, int[] objectLabels) {
+        if (full == null) {
+            return objectLabels.clone();
+        }
+        PointSet work = object(pose), all = full.object(pose);
+        GridIndex index = new GridIndex(work, Math.max(1.0, resolution));
+        int[] out = new int[all.size()];
+        for (int k = 0; k < all.size(); k++) {
+            out[k] = objectLabels[index.nearest(all.x(k), all.y(k))];
+        }
+        return out;
+    }
+
+    /**
+     * Spreads labels given per object point to labels per input point (noise
+     * = 0). After thinning, a cleaned point that is not a working point takes
+     * the label of the nearest working point.
+     */
     public int[] inputLabels(int pose, int[] objectLabels) {
+        if (full != null) {
+            return full.inputLabels(pose, fullLabels(pose, objectLabels));
+        }
         int[] kept = pose == 1 ? kept1 : kept2;
         int[] out = new int[input(pose).size()];
         for (int k = 0; k < kept.length; k++) {

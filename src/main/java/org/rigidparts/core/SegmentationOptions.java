@@ -43,6 +43,7 @@ public final class SegmentationOptions {
     private final boolean erodeOverlaps;
     private final boolean refine;
     private final boolean patchHypotheses;
+    private final int workingPoints;
 
     private SegmentationOptions(Builder b) {
         this.noiseKeepFraction = b.noiseKeepFraction;
@@ -76,6 +77,7 @@ public final class SegmentationOptions {
         this.erodeOverlaps = b.erodeOverlaps;
         this.refine = b.refine;
         this.patchHypotheses = b.patchHypotheses;
+        this.workingPoints = b.workingPoints;
     }
 
     public static SegmentationOptions defaults() {
@@ -119,6 +121,7 @@ public final class SegmentationOptions {
         b.erodeOverlaps = erodeOverlaps;
         b.refine = refine;
         b.patchHypotheses = patchHypotheses;
+        b.workingPoints = workingPoints;
         return b;
     }
 
@@ -334,14 +337,29 @@ public final class SegmentationOptions {
     }
 
     /**
+     * Most points per pose that the feature method works on (0: all). A
+     * denser pose is thinned to an evenly spread subset first, and every
+     * point takes the label of its nearest working point at the end, so the
+     * cost of the search stays the same however dense the hull is drawn.
+     */
+    public int workingPoints() {
+        return workingPoints;
+    }
+
+    /**
      * The thesis's own choices for the feature method (chapter 4): largest
      * overlapping cluster only, no erosion, greedy joint rotation about the
      * contact estimates. Thresholds stay derived from the data.
      */
     public Builder thesisFeatureChoices() {
         return toBuilder().largestOverlapOnly(true).erodeOverlaps(false).refine(false)
-                .patchHypotheses(false).jointSearch("greedy");
+                .patchHypotheses(false).jointSearch("greedy").workingPoints(0);
     }
+
+    /** Default of {@link #workingPoints()}. */
+    public static final int DEFAULT_WORKING_POINTS = 1000;
+    /** Fewer working points than this would leave small parts with a handful of points. */
+    public static final int MIN_WORKING_POINTS = 100;
 
     /** Fewest points of a meaningful part in a pose of {@code n} object points. */
     public int minPartPoints(int n) {
@@ -357,14 +375,14 @@ public final class SegmentationOptions {
                         + "  feature: normal_radius=%.2f normal_neighbours=%s feature_radius=%.2f "
                         + "feature_neighbours=%s layout=%s bins=%d distance=%s unique=%b orient=%b "
                         + "ransac_overlap=%.2f ransac_confidence=%.3f ransac_max=%d joint_overlap=%.2f "
-                        + "min_weight=%.2f rotation=%s min_part=%.3f largest_only=%b erode=%b refine=%b patches=%b",
+                        + "min_weight=%.2f rotation=%s min_part=%.3f largest_only=%b erode=%b refine=%b patches=%b working_points=%s",
                 resolution, scale, growRadius(resolution), noiseKeepFraction, seed, matchThreshold(resolution),
                 matchTrim, icpIterations, maxTreeDepth, jointNeighbours, adjacencyRadius(resolution),
                 normalRadius(resolution, scale), count(normalNeighbours), featureRadius(resolution, scale),
                 count(featureNeighbours), histogramLayout, histogramBins(), histogramDistance, uniqueHistograms,
                 orientNormals, ransacOverlap(resolution), ransacConfidence, ransacMaxIterations,
                 jointOverlap(resolution), minJointWeight, jointSearch, minPartFraction, largestOverlapOnly,
-                erodeOverlaps, refine, patchHypotheses);
+                erodeOverlaps, refine, patchHypotheses, workingPoints == 0 ? "all" : String.valueOf(workingPoints));
     }
 
     private static String count(int k) {
@@ -408,6 +426,7 @@ public final class SegmentationOptions {
         private boolean erodeOverlaps = true;
         private boolean refine = true;
         private boolean patchHypotheses = true;
+        private int workingPoints = DEFAULT_WORKING_POINTS;
 
         private Builder() {
         }
@@ -429,6 +448,16 @@ public final class SegmentationOptions {
 
         public Builder patchHypotheses(boolean v) {
             patchHypotheses = v;
+            return this;
+        }
+
+        /** @param v most working points per pose, 0 for all */
+        public Builder workingPoints(int v) {
+            if (v < 0 || (v > 0 && v < MIN_WORKING_POINTS)) {
+                throw new IllegalArgumentException("working points must be 0 (all) or at least "
+                        + MIN_WORKING_POINTS + ": " + v);
+            }
+            workingPoints = v;
             return this;
         }
 

@@ -39,7 +39,7 @@ public final class FeaturePipeline {
             ProgressListener progress) {
         StageTimer timer = new StageTimer(progress);
         timer.begin("Removing noise", 0.0);
-        PreparedPair prep = PreparedPair.prepare(pose1, pose2, options);
+        PreparedPair prep = PreparedPair.prepare(pose1, pose2, options).thinned(options.workingPoints());
         double r = prep.resolution(), scale = prep.scale();
         PointSet o1 = prep.object(1), o2 = prep.object(2);
 
@@ -76,7 +76,13 @@ public final class FeaturePipeline {
             }
             // the runs from runners-up add their time to the discovery's own stages
             timer.begin("Refining motions", 0.95);
+            if (prep.isThinned()) {
+                timer.begin("Full-resolution polish", 0.97);
+                refined = polish(prep, refined, options);
+            }
         }
+        // after the polish, labels are per point of the full (unthinned) pair
+        PreparedPair labelled = refined != null ? prep.full() : prep;
         if (refined != null) {
             labels1 = refined.result.labels1;
             labels2 = refined.result.labels2;
@@ -97,9 +103,13 @@ public final class FeaturePipeline {
             }
             joints = joints(detected, motions, o1, o2, options.adjacencyRadius(r));
         }
+        int[] input1 = labelled.inputLabels(1, labels1), input2 = labelled.inputLabels(2, labels2);
+        if (labelled.isThinned()) {
+            parts = recounted(parts, input1, input2);
+        }
         timer.end();
-        Segmentation s = new Segmentation(NAME, prep.input(1), prep.input(2), prep.inputLabels(1, labels1),
-                prep.inputLabels(2, labels2), parts, joints, r, scale, timer.millis(),
+        Segmentation s = new Segmentation(NAME, prep.input(1), prep.input(2), input1, input2, parts, joints,
+                prep.inputResolution(), scale, timer.millis(),
                 refined != null ? refined.result.explained : Double.NaN);
         progress.progress("Done", 1.0);
         return new FeatureResult(s, prep, diagnostics);
@@ -108,10 +118,13 @@ public final class FeaturePipeline {
     private static final class Refined {
         final GlobalRefinement.Result result;
         final List<Joint> joints;
+        /** For each joint, {parent, child} among the result's labels. */
+        final List<int[]> links;
 
-        Refined(GlobalRefinement.Result result, List<Joint> joints) {
+        Refined(GlobalRefinement.Result result, List<Joint> joints, List<int[]> links) {
             this.result = result;
             this.joints = joints;
+            this.links = links;
         }
     }
 
@@ -122,30 +135,64 @@ public final class FeaturePipeline {
      */
     private static Refined refine(PointSet o1, PointSet o2, List<DetectedPart> detected, int[] labels1,
             int[] labels2, SegmentationOptions options, double r, double tau) {
-        RigidTransform[] start = motions(detected);
+        List<int[]> links = new ArrayList<>();
+        List<double[]> at = new ArrayList<>();
+        for (DetectedPart p : detected) {
+            if (p.parent > 0) {
+                links.add(new int[] {p.parent, p.id});
+                at.add(p.joint);
+            }
+        }
+        return refine(o1, o2, motions(detected), links, at, labels1, labels2, options, r, tau);
+    }
+
+    /**
+     * @param links {parent, child} for each joint among the labels of {@code start}
+     * @param at the joint estimates of the links, {x1, y1, ...} in pose 1
+     */
+    private static Refined refine(PointSet o1, PointSet o2, RigidTransform[] start, List<int[]> links,
+            List<double[]> at, int[] labels1, int[] labels2, SegmentationOptions options, double r, double tau) {
         double reach = CURVE_REACH * r;
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
         GlobalRefinement g = new GlobalRefinement(o1, o2, tau, options.growRadius(r), reach, SMOOTHING,
                 MERGE_SHARE * Math.min(min1, min2), min1, min2, LINK_SHARE * PreparedPair.gyration(o1));
         GlobalRefinement.Result res = g.refine(labels1, labels2, start);
         List<Joint> joints = new ArrayList<>();
+        List<int[]> kept = new ArrayList<>();
         java.util.Set<Long> seen = new java.util.HashSet<>();
-        for (DetectedPart p : detected) {
-            if (p.parent <= 0) {
-                continue;
-            }
-            int parent = res.mapping[p.parent], child = res.mapping[p.id];
+        for (int k = 0; k < links.size(); k++) {
+            int parent = res.mapping[links.get(k)[0]], child = res.mapping[links.get(k)[1]];
             if (parent == 0 || child == 0 || parent == child || !seen.add(pairKey(parent, child))) {
                 continue;
             }
+            double[] est = at.get(k);
             double reachOfChild = PreparedPair.gyration(o1.subset(IntList.indicesOf(res.labels1, child)));
             double[] pivot = JointEstimator.pivot(res.motions[parent], res.motions[child],
-                    new double[] {p.joint[0], p.joint[1]}, reachOfChild);
-            double px = pivot != null ? pivot[0] : p.joint[0], py = pivot != null ? pivot[1] : p.joint[1];
+                    new double[] {est[0], est[1]}, reachOfChild);
+            double px = pivot != null ? pivot[0] : est[0], py = pivot != null ? pivot[1] : est[1];
             joints.add(new Joint(joints.size() + 1, parent, child, px, py, res.motions[child].applyX(px, py),
                     res.motions[child].applyY(px, py)));
+            kept.add(new int[] {parent, child});
         }
-        return new Refined(res, joints);
+        return new Refined(res, joints, kept);
+    }
+
+    /**
+     * The refinement once more, on every cleaned point: the working points'
+     * labels spread to their neighbours, and the motions and joints found on
+     * the working points as the start. Motions and labels near the joints
+     * then have the input's own precision.
+     */
+    private static Refined polish(PreparedPair thinned, Refined found, SegmentationOptions options) {
+        PreparedPair full = thinned.full();
+        PointSet f1 = full.object(1), f2 = full.object(2);
+        int[] l1 = thinned.fullLabels(1, found.result.labels1), l2 = thinned.fullLabels(2, found.result.labels2);
+        List<double[]> at = new ArrayList<>();
+        for (Joint j : found.joints) {
+            at.add(new double[] {j.x1(), j.y1(), j.x2(), j.y2()});
+        }
+        double r = full.resolution();
+        return refine(f1, f2, found.result.motions, found.links, at, l1, l2, options, r, residualThreshold(f1, f2, r));
     }
 
     private static RigidTransform[] motions(List<DetectedPart> detected) {
@@ -183,6 +230,15 @@ public final class FeaturePipeline {
         return Math.min(a, b) * 100000L + Math.max(a, b);
     }
 
+    /** The parts with their point counts taken over all input points, not the working ones. */
+    private static List<Part> recounted(List<Part> parts, int[] labels1, int[] labels2) {
+        List<Part> out = new ArrayList<>();
+        for (Part p : parts) {
+            out.add(new Part(p.id(), count(labels1, p.id()), count(labels2, p.id()), p.transform(), p.residual()));
+        }
+        return out;
+    }
+
     private static int count(int[] labels, int k) {
         int c = 0;
         for (int l : labels) {
@@ -203,20 +259,12 @@ public final class FeaturePipeline {
         Descriptors d1 = Descriptors.compute(prepared.object(1), options, r, scale, timer, 0);
         Descriptors d2 = Descriptors.compute(prepared.object(2), options, r, scale, timer, 0);
         HistogramDistance distance = HistogramDistance.parse(options.histogramDistance());
-        int[] c1 = all(prepared.object(1).size()), c2 = all(prepared.object(2).size());
+        int[] c1 = IntList.range(prepared.object(1).size()), c2 = IntList.range(prepared.object(2).size());
         if (options.uniqueHistograms()) {
             c1 = FeatureMatcher.unique(d1.histograms, c1, d1.bins, distance);
             c2 = FeatureMatcher.unique(d2.histograms, c2, d2.bins, distance);
         }
         return FeatureMatcher.reciprocal(d1.histograms, c1, d2.histograms, c2, d1.bins, distance);
-    }
-
-    private static int[] all(int n) {
-        int[] a = new int[n];
-        for (int i = 0; i < n; i++) {
-            a[i] = i;
-        }
-        return a;
     }
 
     /**

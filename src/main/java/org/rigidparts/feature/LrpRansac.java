@@ -102,13 +102,21 @@ final class LrpRansac {
         long needed = m < 2 ? 0 : maxIterations;
         int it = 0;
         int draws = 0;
+        PairOrder order = PairOrder.of(m, 20L * maxIterations, rng);
         // Degenerate samples do not count as iterations, but draws are capped too, so this ends.
-        while (it < needed && draws < 20L * maxIterations) {
-            draws++;
-            int a = rng.nextInt(m), b = rng.nextInt(m - 1);
-            if (b >= a) {
-                b++;
+        while (it < needed && draws < 20L * maxIterations && (order == null || draws < order.size())) {
+            int a, b;
+            if (order != null) {
+                a = order.first[draws];
+                b = order.second[draws];
+            } else {
+                a = rng.nextInt(m);
+                b = rng.nextInt(m - 1);
+                if (b >= a) {
+                    b++;
+                }
             }
+            draws++;
             RigidTransform t = sample(src.points, dst.points, cs, a, b);
             if (t == null) {
                 continue;
@@ -297,6 +305,53 @@ final class LrpRansac {
             hits += dst.index.anyWithin(x, y, tau) ? 1 : 0;
         }
         return hits * (double) n / ((n + stride - 1) / stride);
+    }
+
+    /**
+     * Every unordered pair of correspondences once, in a random order: when
+     * there are few correspondences, drawing with replacement wastes most
+     * draws on pairs already seen, and a pair and its reverse give the same
+     * motion. Sampling without replacement ends when all pairs were tried.
+     */
+    static final class PairOrder {
+        final int[] first;
+        final int[] second;
+
+        private PairOrder(int[] first, int[] second) {
+            this.first = first;
+            this.second = second;
+        }
+
+        int size() {
+            return first.length;
+        }
+
+        /** Null when there are more than {@code most} pairs: then draw with replacement. */
+        static PairOrder of(int m, long most, Random rng) {
+            long pairs = (long) m * (m - 1) / 2;
+            if (m < 2 || pairs > most) {
+                return null;
+            }
+            int n = (int) pairs;
+            int[] a = new int[n], b = new int[n];
+            int k = 0;
+            for (int i = 0; i < m; i++) {
+                for (int j = i + 1; j < m; j++) {
+                    a[k] = i;
+                    b[k++] = j;
+                }
+            }
+            for (int i = n - 1; i > 0; i--) {
+                int j = rng.nextInt(i + 1);
+                int t = a[i];
+                a[i] = a[j];
+                a[j] = t;
+                t = b[i];
+                b[i] = b[j];
+                b[j] = t;
+            }
+            return new PairOrder(a, b);
+        }
     }
 
     long requiredIterations(double w) {

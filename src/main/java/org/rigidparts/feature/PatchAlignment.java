@@ -173,11 +173,7 @@ final class PatchAlignment {
     /** One index per occupied cell of side {@code spacing}: the set thinned to about that spacing. */
     static int[] thinned(PointSet p, double spacing) {
         if (spacing <= 1.0) {
-            int[] all = new int[p.size()];
-            for (int i = 0; i < all.length; i++) {
-                all[i] = i;
-            }
-            return all;
+            return IntList.range(p.size());
         }
         java.util.Set<Long> taken = new java.util.HashSet<>();
         IntList out = new IntList();

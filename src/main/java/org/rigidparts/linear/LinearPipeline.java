@@ -2,6 +2,7 @@ package org.rigidparts.linear;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.rigidparts.core.IntList;
 import org.rigidparts.core.Icp;
 import org.rigidparts.core.Joint;
 import org.rigidparts.core.Part;
@@ -53,7 +54,7 @@ public final class LinearPipeline {
 
         timer.begin("Cluster tree", 0.1);
         ClusterTree tree = new ClusterTree(o1, o2, matcher, options.maxTreeDepth(), progress);
-        List<ClusterPair> leaves = tree.leaves(new ClusterPair(all(o1.size()), all(o2.size())));
+        List<ClusterPair> leaves = tree.leaves(new ClusterPair(IntList.range(o1.size()), IntList.range(o2.size())));
 
         timer.begin("Merging", 0.7);
         List<ClusterPair> merged = SubclusterMerger.merge(leaves, matcher);
@@ -97,13 +98,5 @@ public final class LinearPipeline {
         Segmentation s = new Segmentation(NAME, prepared.input(1), prepared.input(2), prepared.inputLabels(1, l1),
                 prepared.inputLabels(2, l2), parts, found, r, prepared.scale(), timer.millis());
         return new LinearResult(s, prepared.inputLabels(1, leaf1), prepared.inputLabels(2, leaf2));
-    }
-
-    private static int[] all(int n) {
-        int[] a = new int[n];
-        for (int i = 0; i < n; i++) {
-            a[i] = i;
-        }
-        return a;
     }
 }
