@@ -38,4 +38,24 @@ public final class Part {
     public double residual() {
         return residual;
     }
+
+    /**
+     * The parts with their point counts taken from per-point labels, e.g.
+     * over all input points after the pipeline worked on a thinned subset.
+     */
+    public static java.util.List<Part> recounted(java.util.List<Part> parts, int[] labels1, int[] labels2) {
+        java.util.List<Part> out = new java.util.ArrayList<>();
+        for (Part p : parts) {
+            out.add(new Part(p.id, count(labels1, p.id), count(labels2, p.id), p.transform, p.residual));
+        }
+        return out;
+    }
+
+    private static int count(int[] labels, int k) {
+        int c = 0;
+        for (int l : labels) {
+            c += l == k ? 1 : 0;
+        }
+        return c;
+    }
 }

@@ -105,7 +105,7 @@ public final class FeaturePipeline {
         }
         int[] input1 = labelled.inputLabels(1, labels1), input2 = labelled.inputLabels(2, labels2);
         if (labelled.isThinned()) {
-            parts = recounted(parts, input1, input2);
+            parts = Part.recounted(parts, input1, input2);
         }
         timer.end();
         Segmentation s = new Segmentation(NAME, prep.input(1), prep.input(2), input1, input2, parts, joints,
@@ -228,15 +228,6 @@ public final class FeaturePipeline {
 
     private static long pairKey(int a, int b) {
         return Math.min(a, b) * 100000L + Math.max(a, b);
-    }
-
-    /** The parts with their point counts taken over all input points, not the working ones. */
-    private static List<Part> recounted(List<Part> parts, int[] labels1, int[] labels2) {
-        List<Part> out = new ArrayList<>();
-        for (Part p : parts) {
-            out.add(new Part(p.id(), count(labels1, p.id()), count(labels2, p.id()), p.transform(), p.residual()));
-        }
-        return out;
     }
 
     private static int count(int[] labels, int k) {

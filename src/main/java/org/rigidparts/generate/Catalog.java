@@ -17,7 +17,7 @@ public final class Catalog {
      * right side is mirrored, so a positive angle moves a limb outwards on both
      * sides.
      */
-    private static Pose puppet(double rootDeg, double tx, double ty, double... joints) {
+    static Pose puppet(double rootDeg, double tx, double ty, double... joints) {
         double[] j = new double[10];
         for (int k = 0; k < joints.length; k++) {
             boolean right = k == 3 || k == 4 || k == 7 || k == 8;

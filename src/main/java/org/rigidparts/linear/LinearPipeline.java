@@ -40,7 +40,7 @@ public final class LinearPipeline {
             ProgressListener progress) {
         StageTimer timer = new StageTimer(progress);
         timer.begin("Removing noise", 0.0);
-        PreparedPair prepared = PreparedPair.prepare(pose1, pose2, options);
+        PreparedPair prepared = PreparedPair.prepare(pose1, pose2, options).thinned(options.workingPoints());
         return run(prepared, options, progress, timer);
     }
 
@@ -93,10 +93,14 @@ public final class LinearPipeline {
                 leaf2[i] = k + 1;
             }
         }
+        int[] input1 = prepared.inputLabels(1, l1), input2 = prepared.inputLabels(2, l2);
+        if (prepared.isThinned()) {
+            parts = Part.recounted(parts, input1, input2);
+        }
         timer.end();
         progress.progress("Done", 1.0);
-        Segmentation s = new Segmentation(NAME, prepared.input(1), prepared.input(2), prepared.inputLabels(1, l1),
-                prepared.inputLabels(2, l2), parts, found, r, prepared.scale(), timer.millis());
+        Segmentation s = new Segmentation(NAME, prepared.input(1), prepared.input(2), input1, input2, parts, found,
+                prepared.inputResolution(), prepared.scale(), timer.millis());
         return new LinearResult(s, prepared.inputLabels(1, leaf1), prepared.inputLabels(2, leaf2));
     }
 }
