@@ -4,9 +4,15 @@ import ij.ImagePlus;
 import java.io.File;
 import java.io.IOException;
 import java.io.PrintStream;
+import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.HashSet;
+import java.util.List;
 import java.util.Locale;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 import org.rigidparts.Method;
 import org.rigidparts.RigidParts;
 import org.rigidparts.core.InputException;
@@ -34,68 +40,138 @@ final class SegmentCommand extends Command {
 
     @Override
     int execute(String[] argv) {
-        Args a = Args.parse(argv, 1, OptionFlags.with("method", "out"), new HashSet<>(Arrays.asList("verbose", "debug")));
+        Args a = Args.parse(argv, 1, OptionFlags.with("method", "out", "threads"),
+                new HashSet<>(Arrays.asList("verbose", "debug", "profile")));
         Method method = Method.parse(a.get("method", "feature"));
         SegmentationOptions options = OptionFlags.parse(a);
         File outDir = new File(a.get("out", "rigid-parts-out"));
-        boolean verbose = a.has("verbose");
-        boolean debug = a.has("debug");
+        Report report = new Report(a.has("verbose"), a.has("profile"), a.has("debug"), outDir);
+        int threads = EvaluateCommand.threads(a);
         int failures = 0;
+        // Stacks are read one after the other (ImageJ's readers share state), segmented in
+        // parallel, one stack per thread, and written and reported in the input order.
+        List<Job> jobs = new ArrayList<>();
         if (a.positional.isEmpty()) {
-            failures += segmentOne("sample " + SAMPLE_NAME + ".tif", SAMPLE_NAME, Sample.open(), method, options,
-                    outDir, verbose, debug) ? 0 : 1;
+            jobs.add(new Job("sample " + SAMPLE_NAME + ".tif", SAMPLE_NAME, Sample.open()));
         }
         for (String path : a.positional) {
             File f = new File(path);
-            ImagePlus imp;
             try {
-                imp = StackFiles.open(f);
+                jobs.add(new Job(path, CaseFiles.stem(f), StackFiles.open(f)));
             } catch (InputException e) {
                 err.println("rigid-parts: " + e.getMessage());
                 failures++;
-                continue;
             }
-            failures += segmentOne(path, CaseFiles.stem(f), imp, method, options, outDir, verbose, debug) ? 0 : 1;
+        }
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())));
+        try {
+            List<Future<Outcome>> pending = new ArrayList<>();
+            for (Job job : jobs) {
+                pending.add(pool.submit(() -> segment(job, method, options)));
+            }
+            for (int k = 0; k < jobs.size(); k++) {
+                failures += report(jobs.get(k), await(pending.get(k)), options, report) ? 0 : 1;
+            }
+        } finally {
+            pool.shutdownNow();
         }
         return failures == 0 ? 0 : 1;
     }
 
-    private boolean segmentOne(String label, String stem, ImagePlus imp, Method method, SegmentationOptions options,
-            File outDir, boolean verbose, boolean debug) {
+    /** One input stack. */
+    private static final class Job {
+        final String label;
+        final String stem;
+        final ImagePlus imp;
+
+        Job(String label, String stem, ImagePlus imp) {
+            this.label = label;
+            this.stem = stem;
+            this.imp = imp;
+        }
+    }
+
+    /** What segmenting one stack gave: a result or the one-sentence reason it failed. */
+    private static final class Outcome {
+        Segmentation segmentation;
+        FeatureResult feature;
+        long millis;
+        String failure;
+    }
+
+    private static final class Report {
+        final boolean verbose;
+        final boolean profile;
+        final boolean debug;
+        final File outDir;
+
+        Report(boolean verbose, boolean profile, boolean debug, File outDir) {
+            this.verbose = verbose;
+            this.profile = profile;
+            this.debug = debug;
+            this.outDir = outDir;
+        }
+    }
+
+    private static Outcome segment(Job job, Method method, SegmentationOptions options) {
+        Outcome o = new Outcome();
         try {
             long t0 = System.nanoTime();
-            PointSet[] poses = ImagePoints.fromStack(imp);
-            Segmentation s;
-            FeatureResult fr = null;
+            PointSet[] poses = ImagePoints.fromStack(job.imp);
             if (method == Method.FEATURE) {
-                fr = FeaturePipeline.analyse(poses[0], poses[1], options, ProgressListener.NONE);
-                s = fr.segmentation();
+                o.feature = FeaturePipeline.analyse(poses[0], poses[1], options, ProgressListener.NONE);
+                o.segmentation = o.feature.segmentation();
             } else {
-                s = RigidParts.segment(poses[0], poses[1], method, options);
+                o.segmentation = RigidParts.segment(poses[0], poses[1], method, options);
             }
-            long ms = (System.nanoTime() - t0) / 1_000_000;
-            if (verbose) {
+            o.millis = (System.nanoTime() - t0) / 1_000_000;
+        } catch (InputException e) {
+            o.failure = e.getMessage();
+        } catch (OutOfMemoryError e) {
+            o.failure = "too large for memory; give Java more with -Xmx.";
+        }
+        return o;
+    }
+
+    private static Outcome await(Future<Outcome> f) {
+        try {
+            return f.get();
+        } catch (ExecutionException e) {
+            throw new IllegalStateException(e.getCause());
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted", e);
+        }
+    }
+
+    private boolean report(Job job, Outcome o, SegmentationOptions options, Report report) {
+        if (o.failure != null) {
+            err.println("rigid-parts: " + job.label + ": " + o.failure);
+            return false;
+        }
+        Segmentation s = o.segmentation;
+        try {
+            if (report.verbose) {
                 out.println("  " + options.describe(s.resolution(), s.scale()));
+            }
+            if (report.verbose || report.profile) {
                 for (java.util.Map.Entry<String, Double> e : s.stageMillis().entrySet()) {
-                    out.printf(Locale.ROOT, "  %-18s %8.1f ms%n", e.getKey(), e.getValue());
+                    out.printf(Locale.ROOT, "  %-24s %9.1f ms%n", e.getKey(), e.getValue());
                 }
             }
-            write(s, stem, imp.getWidth(), imp.getHeight(), outDir);
-            if (debug && fr != null) {
-                DebugPictures.write(fr, imp.getWidth(), imp.getHeight(), new File(outDir, stem + "-matches.png"),
-                        new File(outDir, stem + "-aligned.png"));
+            write(s, job.stem, job.imp.getWidth(), job.imp.getHeight(), report.outDir);
+            if (report.debug && o.feature != null) {
+                DebugPictures.write(o.feature, job.imp.getWidth(), job.imp.getHeight(),
+                        new File(report.outDir, job.stem + "-matches.png"),
+                        new File(report.outDir, job.stem + "-aligned.png"));
             }
-            out.printf(Locale.ROOT, "%s: %d parts, %d joints%s, %d ms -> %s%n", label, s.parts().size(),
-                    s.joints().size(), s.confidenceNote(), ms, new File(outDir, stem + "-*"));
-            return true;
-        } catch (InputException e) {
-            err.println("rigid-parts: " + label + ": " + e.getMessage());
-        } catch (OutOfMemoryError e) {
-            err.println("rigid-parts: " + label + ": too large for memory; give Java more with -Xmx.");
         } catch (IOException e) {
-            err.println("rigid-parts: " + label + ": cannot write the results: " + e.getMessage() + ".");
+            err.println("rigid-parts: " + job.label + ": cannot write the results: " + e.getMessage() + ".");
+            return false;
         }
-        return false;
+        out.printf(Locale.ROOT, "%s: %d parts, %d joints%s, %d ms -> %s%n", job.label, s.parts().size(),
+                s.joints().size(), s.confidenceNote(), o.millis, new File(report.outDir, job.stem + "-*"));
+        return true;
     }
 
     static void write(Segmentation s, String stem, int width, int height, File outDir) throws IOException {

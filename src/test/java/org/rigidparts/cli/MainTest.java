@@ -57,6 +57,33 @@ class MainTest {
     }
 
     @Test
+    void severalFilesInParallelGiveTheResultsOfOneThreadInInputOrder() throws IOException {
+        File one = new File(tmp.toFile(), "one"), two = new File(tmp.toFile(), "two");
+        String[] files = {new File(TestFiles.testData(), "chain2-traced.tif").getPath(), new File(TestFiles.testData(), "chain3-traced.tif").getPath(),
+            new File(TestFiles.testData(), "lamp-traced.tif").getPath()};
+        assertEquals(0, run(concat(new String[] {"segment", "--threads", "1", "--out", one.getPath()}, files)));
+        out.reset();
+        assertEquals(0, run(concat(new String[] {"segment", "--threads", "3", "--profile", "--out", two.getPath()},
+                files)));
+        String printed = out();
+        assertTrue(printed.indexOf("chain2-traced") < printed.indexOf("chain3-traced")
+                && printed.indexOf("chain3-traced") < printed.indexOf("lamp-traced"), printed);
+        assertTrue(printed.matches("(?s).*  RANSAC +[\\d.]+ ms.*"), printed);
+        for (String stem : new String[] {"chain2-traced", "chain3-traced", "lamp-traced"}) {
+            for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv"}) {
+                assertTrue(java.util.Arrays.equals(Files.readAllBytes(new File(one, stem + suffix).toPath()),
+                        Files.readAllBytes(new File(two, stem + suffix).toPath())), stem + suffix);
+            }
+        }
+    }
+
+    private static String[] concat(String[] a, String[] b) {
+        String[] c = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, c, a.length, b.length);
+        return c;
+    }
+
+    @Test
     void evaluateScoresACaseAndWritesCsv() throws IOException {
         File csv = new File(tmp.toFile(), "scores.csv");
         assertEquals(0, run("evaluate", "--method", "linear", "--csv", csv.getPath(),
