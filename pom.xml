@@ -137,4 +137,97 @@
       </plugin>
     </plugins>
   </build>
+
+  <profiles>
+    <profile>
+      <!--
+        Benchmarks, never run by "mvn verify": mvn -B -P jmh -DskipTests verify
+        runs the JMH benchmarks of src/jmh/java, then the scaling run (at -Xmx512m), and
+        rewrites their tables in docs/benchmarks.md and the plot in docs/images/.
+      -->
+      <id>jmh</id>
+      <properties>
+        <jmh.version>1.37</jmh.version>
+        <!-- a JMH pattern, e.g. -Djmh.include=PipelineBenchmark -->
+        <jmh.include>org.rigidparts</jmh.include>
+      </properties>
+      <dependencies>
+        <dependency>
+          <groupId>org.openjdk.jmh</groupId>
+          <artifactId>jmh-core</artifactId>
+          <version>${jmh.version}</version>
+          <scope>test</scope>
+        </dependency>
+        <dependency>
+          <groupId>org.openjdk.jmh</groupId>
+          <artifactId>jmh-generator-annprocess</artifactId>
+          <version>${jmh.version}</version>
+          <scope>test</scope>
+        </dependency>
+      </dependencies>
+      <build>
+        <plugins>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>build-helper-maven-plugin</artifactId>
+            <version>3.6.2</version>
+            <executions>
+              <execution>
+                <id>jmh-sources</id>
+                <phase>generate-test-sources</phase>
+                <goals><goal>add-test-source</goal></goals>
+                <configuration>
+                  <sources><source>src/jmh/java</source></sources>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+          <plugin>
+            <groupId>org.codehaus.mojo</groupId>
+            <artifactId>exec-maven-plugin</artifactId>
+            <version>3.6.4</version>
+            <executions>
+              <execution>
+                <id>jmh</id>
+                <phase>verify</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>java</executable>
+                  <classpathScope>test</classpathScope>
+                  <arguments>
+                    <argument>-classpath</argument>
+                    <classpath/>
+                    <argument>org.openjdk.jmh.Main</argument>
+                    <argument>${jmh.include}</argument>
+                    <argument>-rf</argument>
+                    <argument>csv</argument>
+                    <argument>-rff</argument>
+                    <argument>${project.build.directory}/jmh.csv</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+              <execution>
+                <id>scaling</id>
+                <phase>verify</phase>
+                <goals><goal>exec</goal></goals>
+                <configuration>
+                  <executable>java</executable>
+                  <classpathScope>test</classpathScope>
+                  <arguments>
+                    <argument>-Xmx512m</argument>
+                    <argument>-Djava.awt.headless=true</argument>
+                    <argument>-classpath</argument>
+                    <classpath/>
+                    <argument>org.rigidparts.bench.ScalingRun</argument>
+                    <argument>${project.build.directory}/jmh.csv</argument>
+                    <argument>${project.basedir}/docs</argument>
+                  </arguments>
+                </configuration>
+              </execution>
+            </executions>
+          </plugin>
+        </plugins>
+      </build>
+    </profile>
+  </profiles>
 </project>

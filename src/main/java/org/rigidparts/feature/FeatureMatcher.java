@@ -18,6 +18,16 @@ public final class FeatureMatcher {
      */
     public static Correspondences reciprocal(double[] f1, int[] cand1, double[] f2, int[] cand2, int bins,
             HistogramDistance distance) {
+        return reciprocal(cand1, cand2, (a, b) -> distance.between(f1, a * bins, f2, b * bins, bins));
+    }
+
+    /** The distance between pose-1 point a and pose-2 point b. */
+    interface PairDistance {
+        double between(int a, int b);
+    }
+
+    /** As above, with the distances from {@code distance}, e.g. a {@link DistanceTable}. */
+    static Correspondences reciprocal(int[] cand1, int[] cand2, PairDistance distance) {
         int n1 = cand1.length, n2 = cand2.length;
         int[] best12 = new int[n1];
         double[] best12d = new double[n1];
@@ -28,9 +38,9 @@ public final class FeatureMatcher {
         java.util.Arrays.fill(best12, -1);
         java.util.Arrays.fill(best21, -1);
         for (int a = 0; a < n1; a++) {
-            int offA = cand1[a] * bins;
+            int pa = cand1[a];
             for (int b = 0; b < n2; b++) {
-                double d = distance.between(f1, offA, f2, cand2[b] * bins, bins);
+                double d = distance.between(pa, cand2[b]);
                 if (d < best12d[a]) {
                     best12d[a] = d;
                     best12[a] = b;

@@ -171,13 +171,21 @@ final class IterativeSegmentation {
      */
     static final class Shared {
         Search first;
+        /** The distances of every histogram pair, made at the first matching; null when too large. */
+        DistanceTable distances;
+        boolean distancesTried;
     }
 
     private Search search(int[] cand1, int[] cand2, Random rng, boolean first) {
         HistogramDistance distance = HistogramDistance.parse(options.histogramDistance());
         int[] m1 = options.uniqueHistograms() ? FeatureMatcher.unique(d1.histograms, cand1, d1.bins, distance) : cand1;
         int[] m2 = options.uniqueHistograms() ? FeatureMatcher.unique(d2.histograms, cand2, d2.bins, distance) : cand2;
-        Correspondences cs = FeatureMatcher.reciprocal(d1.histograms, m1, d2.histograms, m2, d1.bins, distance);
+        if (!shared.distancesTried) {
+            shared.distancesTried = true;
+            shared.distances = DistanceTable.of(d1, d2, distance);
+        }
+        Correspondences cs = shared.distances != null ? FeatureMatcher.reciprocal(m1, m2, shared.distances)
+                : FeatureMatcher.reciprocal(d1.histograms, m1, d2.histograms, m2, d1.bins, distance);
         Subset src = new Subset(o1, cand1, growRadius);
         Subset dst = new Subset(o2, cand2, growRadius);
         Correspondences slots = toSlots(cs, o1.size(), cand1, o2.size(), cand2);

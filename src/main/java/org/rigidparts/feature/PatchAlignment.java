@@ -112,20 +112,39 @@ final class PatchAlignment {
         hyp[k] = t;
     }
 
-    /** Up to PATCH_POINTS points within the patch radius of slot i, spread evenly over the patch. */
+    /**
+     * Up to PATCH_POINTS points within the patch radius of slot i, spread
+     * evenly over the patch, farthest from the seed first: a wrong
+     * hypothesis still maps the seed's close neighbours near the target, but
+     * misses with the far ones, so the cost passes the worst kept one early.
+     */
     private int[] patch(Subset src, int i) {
         IntList in = new IntList();
         src.index.forEachWithin(src.points.x(i), src.points.y(i), patchRadius, in::add);
         int[] all = in.toArray();
         Arrays.sort(all);
-        if (all.length <= PATCH_POINTS) {
-            return all;
+        int[] keep = all;
+        if (all.length > PATCH_POINTS) {
+            keep = new int[PATCH_POINTS];
+            for (int k = 0; k < PATCH_POINTS; k++) {
+                keep[k] = all[(int) ((long) k * all.length / PATCH_POINTS)];
+            }
         }
-        int[] keep = new int[PATCH_POINTS];
-        for (int k = 0; k < PATCH_POINTS; k++) {
-            keep[k] = all[(int) ((long) k * all.length / PATCH_POINTS)];
+        double sx = src.points.x(i), sy = src.points.y(i);
+        Integer[] order = new Integer[keep.length];
+        for (int k = 0; k < keep.length; k++) {
+            order[k] = keep[k];
         }
-        return keep;
+        Arrays.sort(order, (a, b) -> {
+            double da = Math.hypot(src.points.x(a) - sx, src.points.y(a) - sy);
+            double db = Math.hypot(src.points.x(b) - sx, src.points.y(b) - sy);
+            return da != db ? Double.compare(db, da) : Integer.compare(a, b);
+        });
+        int[] out = new int[keep.length];
+        for (int k = 0; k < out.length; k++) {
+            out[k] = order[k];
+        }
+        return out;
     }
 
     /** {@code count} indices spread over the set: farthest-point sampling from the point farthest from the centre. */

@@ -2,6 +2,7 @@ package org.rigidparts.generate;
 
 import java.util.Arrays;
 import org.rigidparts.core.PointSet;
+import org.rigidparts.core.RigidTransform;
 
 /**
  * Dense hulls of any size without a raster, for scaling benchmarks: the
@@ -17,10 +18,25 @@ public final class LargeHull {
     public static final class Pose2D {
         public final PointSet points;
         public final int[] labels;
+        /** Each part's frame, {cos, sin, x, y, angle}: a child's origin is its joint. */
+        final double[][] frames;
 
-        Pose2D(PointSet points, int[] labels) {
+        Pose2D(PointSet points, int[] labels, double[][] frames) {
             this.points = points;
             this.labels = labels;
+            this.frames = frames;
+        }
+
+        /** Where the joint of 0-based {@code part} to its parent lies, {x, y}. */
+        public double[] joint(int part) {
+            return new double[] {frames[part][2], frames[part][3]};
+        }
+
+        /** The true motion of 0-based {@code part} from this pose to {@code other}. */
+        public RigidTransform motionTo(Pose2D other, int part) {
+            double[] a = frames[part], b = other.frames[part];
+            double angle = b[4] - a[4], c = Math.cos(angle), sn = Math.sin(angle);
+            return new RigidTransform(angle, b[2] - (c * a[2] - sn * a[3]), b[3] - (sn * a[2] + c * a[3]));
         }
     }
 
@@ -85,7 +101,8 @@ public final class LargeHull {
             py[kept] = (pixel & ((1L << 27) - 1)) - OFFSET;
             labels[kept++] = (int) (keys[j] & 0xff);
         }
-        return new Pose2D(new PointSet(Arrays.copyOf(px, kept), Arrays.copyOf(py, kept)), Arrays.copyOf(labels, kept));
+        return new Pose2D(new PointSet(Arrays.copyOf(px, kept), Arrays.copyOf(py, kept)), Arrays.copyOf(labels, kept),
+                f);
     }
 
     /**

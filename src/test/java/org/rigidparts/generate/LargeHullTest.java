@@ -50,4 +50,23 @@ class LargeHullTest {
             assertEquals(1.0, Resolution.medianNearestNeighbourDistance(p.points), 1e-9);
         }
     }
+
+    @Test
+    void eachPartsTrueMotionCarriesItsOutlineOntoTheOtherPose() {
+        LargeHull.Pose2D[] pair = LargeHull.puppetPair(4000);
+        org.rigidparts.core.GridIndex index = new org.rigidparts.core.GridIndex(pair[1].points, 2);
+        for (int part = 0; part < 10; part++) {
+            org.rigidparts.core.RigidTransform m = pair[0].motionTo(pair[1], part);
+            int on = 0, all = 0;
+            for (int i = 0; i < pair[0].points.size(); i++) {
+                if (pair[0].labels[i] == part + 1) {
+                    double x = pair[0].points.x(i), y = pair[0].points.y(i);
+                    on += index.anyWithin(m.applyX(x, y), m.applyY(x, y), 1.5) ? 1 : 0;
+                    all++;
+                }
+            }
+            // near the joints the outline differs between poses; the rest must land on the hull
+            assertTrue(on >= 0.8 * all, "part " + (part + 1) + ": " + on + " of " + all);
+        }
+    }
 }

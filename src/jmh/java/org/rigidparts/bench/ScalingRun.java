@@ -1,0 +1,259 @@
+package org.rigidparts.bench;
+
+import ij.IJ;
+import ij.ImagePlus;
+import ij.gui.Plot;
+import java.awt.Color;
+import java.io.File;
+import java.io.IOException;
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryPoolMXBean;
+import java.lang.management.MemoryType;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import java.util.Locale;
+import org.rigidparts.Method;
+import org.rigidparts.RigidParts;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.generate.LargeHull;
+
+/**
+ * The scaling curve: both pipelines on generated puppet pairs from 1,000 to
+ * 200,000 hull pixels per pose, warm, one thread, with the peak heap of each
+ * run. Run at -Xmx512m, so that finishing at all shows the 512 MB limit holds.
+ * Writes docs/images/scaling.png (with ImageJ's Plot) and rewrites the
+ * marked tables in docs/benchmarks.md, the JMH one from its CSV results.
+ *
+ * <p>Arguments: the JMH CSV file (may be missing) and the docs folder.
+ */
+public final class ScalingRun {
+    static final int[] SIZES = {1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000};
+    static final int RUNS = 3;
+
+    private ScalingRun() {
+    }
+
+    public static void main(String[] args) throws IOException {
+        File jmhCsv = new File(args[0]);
+        File docs = new File(args[1]);
+        Method[] methods = {Method.FEATURE, Method.LINEAR};
+        double[][] millis = new double[methods.length][SIZES.length];
+        double[][] heapMb = new double[methods.length][SIZES.length];
+        int[] points = new int[SIZES.length];
+        SegmentationOptions options = SegmentationOptions.defaults();
+        for (int s = 0; s < SIZES.length; s++) {
+            LargeHull.Pose2D[] pair = LargeHull.puppetPair(SIZES[s]);
+            PointSet a = pair[0].points, b = pair[1].points;
+            points[s] = Math.max(a.size(), b.size());
+            for (int m = 0; m < methods.length; m++) {
+                RigidParts.segment(a, b, methods[m], options); // warm-up
+                double[] t = new double[RUNS];
+                long peak = 0;
+                for (int k = 0; k < RUNS; k++) {
+                    System.gc();
+                    resetPeaks();
+                    long t0 = System.nanoTime();
+                    RigidParts.segment(a, b, methods[m], options);
+                    t[k] = (System.nanoTime() - t0) / 1e6;
+                    peak = Math.max(peak, peakHeap());
+                }
+                Arrays.sort(t);
+                millis[m][s] = t[RUNS / 2];
+                heapMb[m][s] = peak / (1024.0 * 1024.0);
+                System.out.printf(Locale.ROOT, "%s %d points: %.1f ms, peak heap %.0f MB%n", methods[m].key(),
+                        points[s], millis[m][s], heapMb[m][s]);
+            }
+        }
+        plot(points, millis, methods, new File(docs, "images/scaling.png"));
+        File md = new File(docs, "benchmarks.md");
+        String text = new String(Files.readAllBytes(md.toPath()), StandardCharsets.UTF_8);
+        text = replace(text, "scaling", scalingTable(points, millis, heapMb, methods));
+        if (jmhCsv.isFile()) {
+            text = replace(text, "jmh", JmhTable.markdown(jmhCsv));
+        }
+        Files.write(md.toPath(), text.getBytes(StandardCharsets.UTF_8));
+    }
+
+    private static void resetPeaks() {
+        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (pool.getType() == MemoryType.HEAP) {
+                pool.resetPeakUsage();
+            }
+        }
+    }
+
+    /** Sum of the heap pools' peaks since the last reset: an upper bound of the live heap's peak. */
+    private static long peakHeap() {
+        long sum = 0;
+        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (pool.getType() == MemoryType.HEAP) {
+                sum += pool.getPeakUsage().getUsed();
+            }
+        }
+        return sum;
+    }
+
+    static String machine() {
+        return String.format(Locale.ROOT, "%d cores, %s %s, %s", Runtime.getRuntime().availableProcessors(),
+                System.getProperty("java.vm.name"), System.getProperty("java.version"),
+                System.getProperty("os.name") + " " + System.getProperty("os.arch"));
+    }
+
+    private static String scalingTable(int[] points, double[][] millis, double[][] heapMb, Method[] methods) {
+        StringBuilder b = new StringBuilder();
+        b.append("Measured by `ScalingRun` (").append(machine()).append(", -Xmx512m; median of ").append(RUNS)
+                .append(" warm runs, one thread).\n\n");
+        b.append("| points per pose |");
+        for (Method m : methods) {
+            b.append(' ').append(m.key()).append(" ms | ×/doubling | peak heap MB |");
+        }
+        b.append("\n|---:|");
+        for (int m = 0; m < methods.length; m++) {
+            b.append("---:|---:|---:|");
+        }
+        b.append('\n');
+        for (int s = 0; s < points.length; s++) {
+            b.append("| ").append(String.format(Locale.ROOT, "%,d", points[s])).append(" |");
+            for (int m = 0; m < methods.length; m++) {
+                String growth = "";
+                if (s > 0) {
+                    // cost per doubling of the points, from the step before
+                    double doublings = Math.log((double) points[s] / points[s - 1]) / Math.log(2);
+                    growth = String.format(Locale.ROOT, "%.2f",
+                            Math.pow(millis[m][s] / millis[m][s - 1], 1 / doublings));
+                }
+                b.append(String.format(Locale.ROOT, " %.1f | %s | %.0f |", millis[m][s], growth, heapMb[m][s]));
+            }
+            b.append('\n');
+        }
+        return b.toString();
+    }
+
+    private static void plot(int[] points, double[][] millis, Method[] methods, File png) {
+        double[] x = new double[points.length];
+        for (int s = 0; s < points.length; s++) {
+            x[s] = points[s];
+        }
+        Plot plot = new Plot("Scaling", "hull points per pose", "milliseconds per pair");
+        plot.setFrameSize(640, 400);
+        plot.setAxisXLog(true);
+        plot.setAxisYLog(true);
+        double lo = Double.POSITIVE_INFINITY, hi = 0;
+        for (double[] row : millis) {
+            for (double v : row) {
+                lo = Math.min(lo, v);
+                hi = Math.max(hi, v);
+            }
+        }
+        plot.setLimits(points[0] * 0.8, points[points.length - 1] * 1.25, lo / 2, hi * 2);
+        Color[] colours = {new Color(0xd62728), new Color(0x1f77b4)};
+        StringBuilder legend = new StringBuilder();
+        for (int m = 0; m < methods.length; m++) {
+            plot.setColor(colours[m]);
+            plot.setLineWidth(2);
+            plot.addPoints(x, millis[m], Plot.CONNECTED_CIRCLES);
+            legend.append(methods[m].key()).append(" pipeline\n");
+        }
+        plot.setColor(Color.black);
+        plot.addLegend(legend.toString().trim(), "top-left");
+        ImagePlus imp = plot.getImagePlus();
+        png.getParentFile().mkdirs();
+        IJ.saveAs(imp, "png", png.getPath());
+    }
+
+    /** Replaces the text between {@code <!-- key:begin -->} and {@code <!-- key:end -->}. */
+    static String replace(String text, String key, String body) {
+        String begin = "<!-- " + key + ":begin -->", end = "<!-- " + key + ":end -->";
+        int a = text.indexOf(begin), b = text.indexOf(end);
+        if (a < 0 || b < a) {
+            throw new IllegalStateException("docs/benchmarks.md lacks the markers " + begin + " ... " + end);
+        }
+        return text.substring(0, a + begin.length()) + "\n" + body + text.substring(b);
+    }
+
+    /** The JMH results CSV as a Markdown table. */
+    static final class JmhTable {
+        private JmhTable() {
+        }
+
+        static String markdown(File csv) throws IOException {
+            List<String> lines = Files.readAllLines(csv.toPath(), StandardCharsets.UTF_8);
+            List<String[]> rows = new ArrayList<>();
+            for (String line : lines) {
+                rows.add(parse(line));
+            }
+            String[] head = rows.get(0);
+            int name = col(head, "Benchmark"), score = col(head, "Score"), error = col(head, "Score Error (99.9%)"),
+                    unit = col(head, "Unit"), mode = col(head, "Mode");
+            List<Integer> params = new ArrayList<>();
+            for (int k = 0; k < head.length; k++) {
+                if (head[k].startsWith("Param: ")) {
+                    params.add(k);
+                }
+            }
+            StringBuilder b = new StringBuilder();
+            b.append("Measured by JMH (").append(machine()).append("; one thread, warm JVM).\n\n");
+            b.append("| benchmark |");
+            for (int p : params) {
+                b.append(' ').append(head[p].substring("Param: ".length())).append(" |");
+            }
+            b.append(" mode | score | ± 99.9 % | unit |\n|---|");
+            for (int k = 0; k < params.size(); k++) {
+                b.append("---|");
+            }
+            b.append("---|---:|---:|---|\n");
+            for (String[] r : rows.subList(1, rows.size())) {
+                String bench = r[name].substring(r[name].lastIndexOf('.', r[name].lastIndexOf('.') - 1) + 1);
+                b.append("| ").append(bench).append(" |");
+                for (int p : params) {
+                    b.append(' ').append(r[p]).append(" |");
+                }
+                b.append(' ').append(r[mode]).append(" | ").append(number(r[score])).append(" | ")
+                        .append(number(r[error])).append(" | ").append(r[unit]).append(" |\n");
+            }
+            return b.toString();
+        }
+
+        private static String number(String s) {
+            try {
+                double v = Double.parseDouble(s);
+                return Double.isNaN(v) ? "" : String.format(Locale.ROOT, v < 10 ? "%.3f" : "%.1f", v);
+            } catch (NumberFormatException e) {
+                return s;
+            }
+        }
+
+        private static int col(String[] head, String name) {
+            for (int k = 0; k < head.length; k++) {
+                if (head[k].equals(name)) {
+                    return k;
+                }
+            }
+            throw new IllegalStateException("JMH CSV has no column " + name);
+        }
+
+        /** One CSV line with quoted fields. */
+        private static String[] parse(String line) {
+            List<String> out = new ArrayList<>();
+            StringBuilder cur = new StringBuilder();
+            boolean quoted = false;
+            for (int i = 0; i < line.length(); i++) {
+                char c = line.charAt(i);
+                if (c == '"') {
+                    quoted = !quoted;
+                } else if (c == ',' && !quoted) {
+                    out.add(cur.toString());
+                    cur.setLength(0);
+                } else {
+                    cur.append(c);
+                }
+            }
+            out.add(cur.toString());
+            return out.toArray(new String[0]);
+        }
+    }
+}
