@@ -60,6 +60,7 @@ public final class FeaturePipeline {
         if (options.refine() && !detected.isEmpty()) {
             double tau = residualThreshold(o1, o2, r);
             refined = refine(o1, o2, detected, labels1, labels2, options, r, tau);
+            refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
             // Several first parts: the discovery hangs on its first part, so start again from
             // RANSAC's runners-up and keep the segmentation that explains the points best.
             for (int v = 1; v <= LrpRansac.ALTERNATIVES; v++) {
@@ -70,11 +71,15 @@ public final class FeaturePipeline {
                     break;
                 }
                 Refined other = refine(o1, o2, found, alt.labels(1), alt.labels(2), options, r, tau);
+                other = dropUnhinged(o1, o2, other, options, r, scale, tau);
                 if (other.result.energy < refined.result.energy) {
                     refined = other;
                 }
             }
             // the runs from runners-up add their time to the discovery's own stages
+            timer.begin("Missed parts", 0.93);
+            refined = addMissedParts(o1, o2, d1, d2, refined, options, r, scale, tau);
+            refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
             timer.begin("Refining motions", 0.95);
             if (prep.isThinned()) {
                 timer.begin("Full-resolution polish", 0.97);
@@ -177,6 +182,191 @@ public final class FeaturePipeline {
         return new Refined(res, joints, kept);
     }
 
+    /** Rounds of missed-part proposals at most, and pieces tried per round. */
+    static final int MISSED_ROUNDS = 4;
+    static final int MISSED_PIECES = 3;
+
+    /**
+     * Proposals for parts the discovery missed (see MissedParts): each
+     * unexplained piece of hull, largest first, gets the patch hypothesis
+     * that explains most of it as a new part; the refinement then decides,
+     * and the proposal stays only when it lowers the energy. A kept part is
+     * linked by a joint to the part it touches most.
+     */
+    private static Refined addMissedParts(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
+            SegmentationOptions options, double r, double scale, double tau) {
+        double reach = CURVE_REACH * r, grow = options.growRadius(r);
+        MissedParts missed = new MissedParts(o1, o2, d1.normals, d2.normals, tau, grow,
+                2 * options.featureRadius(r, scale), Math.max(r, 3.0), reach, options.minPartPoints(o1.size()));
+        CurveDistance pose2 = new CurveDistance(o2, reach);
+        Refined best = found;
+        for (int round = 0; round < MISSED_ROUNDS; round++) {
+            boolean better = false;
+            List<int[]> pieces = missed.unexplainedPieces(best.result.labels1, best.result.labels2,
+                    best.result.motions);
+            for (int p = 0; p < Math.min(MISSED_PIECES, pieces.size()) && !better; p++) {
+                MissedParts.Proposal prop = missed.propose(pieces.get(p), pose2);
+                if (prop == null) {
+                    continue;
+                }
+                int added = best.result.motions.length;
+                int[] l1 = best.result.labels1.clone(), l2 = best.result.labels2.clone();
+                for (int i : prop.members1) {
+                    l1[i] = added;
+                }
+                for (int j : prop.members2) {
+                    l2[j] = added;
+                }
+                RigidTransform[] m = java.util.Arrays.copyOf(best.result.motions, added + 1);
+                m[added] = prop.motion;
+                List<int[]> links = new ArrayList<>(best.links);
+                List<double[]> at = new ArrayList<>();
+                for (Joint j : best.joints) {
+                    at.add(new double[] {j.x1(), j.y1(), j.x2(), j.y2()});
+                }
+                double[] contact = contactWithNeighbour(o1, l1, prop.members1, added, 2 * grow);
+                if (contact != null) {
+                    links.add(new int[] {(int) contact[2], added});
+                    at.add(new double[] {contact[0], contact[1], contact[0], contact[1]});
+                }
+                Refined candidate = refine(o1, o2, m, links, at, l1, l2, options, r, tau);
+                if (candidate.result.energy < best.result.energy) {
+                    best = candidate;
+                    better = true;
+                }
+            }
+            if (!better) {
+                break;
+            }
+        }
+        return best;
+    }
+
+    /**
+     * Parts of an articulated object hang together by joints: a part turns
+     * against a neighbour about a pivot near both. A part with no neighbour
+     * that shares such a pivot is not a part of the object but a piece of
+     * hull that some motion happened to fit, e.g. where contact hides the
+     * hull in one pose; its points go back to the refinement unassigned.
+     * The largest part stays, as an object of one part has no joint.
+     */
+    private static Refined dropUnhinged(PointSet o1, PointSet o2, Refined found, SegmentationOptions options,
+            double r, double scale, double tau) {
+        GlobalRefinement.Result res = found.result;
+        int parts = res.motions.length - 1;
+        if (parts < 2) {
+            return found;
+        }
+        double near = 2 * options.featureRadius(r, scale), touch = 2 * options.growRadius(r);
+        int largest = 1;
+        int[] size = new int[parts + 1];
+        for (int l : res.labels1) {
+            size[l]++;
+        }
+        for (int k = 2; k <= parts; k++) {
+            largest = size[k] > size[largest] ? k : largest;
+        }
+        GridIndex[] index = new GridIndex[parts + 1];
+        PointSet[] points = new PointSet[parts + 1];
+        for (int k = 1; k <= parts; k++) {
+            points[k] = o1.subset(IntList.indicesOf(res.labels1, k));
+            index[k] = points[k].size() == 0 ? null : new GridIndex(points[k], Math.max(1.0, touch));
+        }
+        boolean[] drop = new boolean[parts + 1];
+        boolean any = false;
+        int[] sorted = java.util.Arrays.copyOfRange(size, 1, parts + 1);
+        java.util.Arrays.sort(sorted);
+        double small = HINGE_SHARE * sorted[sorted.length / 2];
+        for (int k = 1; k <= parts; k++) {
+            if (k == largest || index[k] == null || size[k] >= small) {
+                continue;
+            }
+            boolean hinged = false;
+            for (int j = 1; j <= parts && !hinged; j++) {
+                if (j == k || index[j] == null || !touches(points[k], index[j], touch)) {
+                    continue;
+                }
+                double[] q = RigidTransform.commonPoint(res.motions[k], res.motions[j], JointEstimator.MIN_PIVOT_ANGLE);
+                hinged = q == null || (index[k].anyWithin(q[0], q[1], near) && index[j].anyWithin(q[0], q[1], near));
+            }
+            drop[k] = !hinged;
+            any |= drop[k];
+        }
+        if (!any) {
+            return found;
+        }
+        // the kept parts, renumbered; the dropped ones' motions go too, so no point returns to them
+        int[] renumber = new int[parts + 1];
+        List<RigidTransform> kept = new ArrayList<>();
+        kept.add(null);
+        for (int k = 1; k <= parts; k++) {
+            if (!drop[k]) {
+                kept.add(res.motions[k]);
+                renumber[k] = kept.size() - 1;
+            }
+        }
+        int[] l1 = new int[res.labels1.length], l2 = new int[res.labels2.length];
+        for (int i = 0; i < l1.length; i++) {
+            l1[i] = renumber[res.labels1[i]];
+        }
+        for (int j = 0; j < l2.length; j++) {
+            l2[j] = renumber[res.labels2[j]];
+        }
+        List<int[]> links = new ArrayList<>();
+        List<double[]> at = new ArrayList<>();
+        for (int k = 0; k < found.links.size(); k++) {
+            int a = renumber[found.links.get(k)[0]], b = renumber[found.links.get(k)[1]];
+            if (a > 0 && b > 0) {
+                Joint j = found.joints.get(k);
+                links.add(new int[] {a, b});
+                at.add(new double[] {j.x1(), j.y1(), j.x2(), j.y2()});
+            }
+        }
+        return refine(o1, o2, kept.toArray(new RigidTransform[0]), links, at, l1, l2, options, r, tau);
+    }
+
+    /** Only parts with fewer pose-1 points than this share of the median part are tested for a hinge. */
+    static final double HINGE_SHARE = 1.0;
+
+    private static boolean touches(PointSet a, GridIndex b, double radius) {
+        for (int i = 0; i < a.size(); i++) {
+            if (b.anyWithin(a.x(i), a.y(i), radius)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * The part that most pose-1 points within {@code radius} of a new part's
+     * points belong to, as {x, y, label}: the mean of those points, and the
+     * label; null when the new part touches no other.
+     */
+    private static double[] contactWithNeighbour(PointSet o1, int[] labels1, int[] members, int self,
+            double radius) {
+        PointSet part = o1.subset(members);
+        GridIndex index = new GridIndex(part, Math.max(1.0, radius));
+        java.util.Map<Integer, double[]> sums = new java.util.TreeMap<>();
+        for (int i = 0; i < o1.size(); i++) {
+            int l = labels1[i];
+            if (l > 0 && l != self && index.anyWithin(o1.x(i), o1.y(i), radius)) {
+                double[] sum = sums.computeIfAbsent(l, k -> new double[3]);
+                sum[0] += o1.x(i);
+                sum[1] += o1.y(i);
+                sum[2]++;
+            }
+        }
+        double[] best = null;
+        int label = 0;
+        for (java.util.Map.Entry<Integer, double[]> e : sums.entrySet()) {
+            if (best == null || e.getValue()[2] > best[2]) {
+                best = e.getValue();
+                label = e.getKey();
+            }
+        }
+        return best == null ? null : new double[] {best[0] / best[2], best[1] / best[2], label};
+    }
+
     /**
      * The refinement once more, on every cleaned point: the working points'
      * labels spread to their neighbours, and the motions and joints found on
@@ -209,7 +399,7 @@ public final class FeaturePipeline {
      * at least a pixel. It does not depend on any detection, so segmentations
      * from different first parts are judged alike.
      */
-    private static double residualThreshold(PointSet o1, PointSet o2, double r) {
+    static double residualThreshold(PointSet o1, PointSet o2, double r) {
         double rough = Math.max(new CurveDistance(o1, CURVE_REACH * r).roughness(),
                 new CurveDistance(o2, CURVE_REACH * r).roughness());
         return Math.max(1.0, RESIDUAL_FACTOR * rough);

@@ -448,7 +448,7 @@ final class IterativeSegmentation {
         return new Correspondences(s, t);
     }
 
-    private static double[] tangents(Normals normals, int[] members) {
+    static double[] tangents(Normals normals, int[] members) {
         double[] t = new double[members.length];
         for (int k = 0; k < members.length; k++) {
             t[k] = Math.atan2(normals.y(members[k]), normals.x(members[k])) + Math.PI / 2;
