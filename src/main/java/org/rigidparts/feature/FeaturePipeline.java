@@ -243,54 +243,19 @@ public final class FeaturePipeline {
     }
 
     /**
-     * Parts of an articulated object hang together by joints: a part turns
-     * against a neighbour about a pivot near both. A part with no neighbour
-     * that shares such a pivot is not a part of the object but a piece of
-     * hull that some motion happened to fit, e.g. where contact hides the
-     * hull in one pose; its points go back to the refinement unassigned.
-     * The largest part stays, as an object of one part has no joint.
+     * Drops the small parts that hang on no neighbour by a joint (see
+     * Hinges) with their motions, and refines again: their points go to the
+     * parts that explain them best.
      */
     private static Refined dropUnhinged(PointSet o1, PointSet o2, Refined found, SegmentationOptions options,
             double r, double scale, double tau) {
         GlobalRefinement.Result res = found.result;
         int parts = res.motions.length - 1;
-        if (parts < 2) {
-            return found;
-        }
-        double near = 2 * options.featureRadius(r, scale), touch = 2 * options.growRadius(r);
-        int largest = 1;
-        int[] size = new int[parts + 1];
-        for (int l : res.labels1) {
-            size[l]++;
-        }
-        for (int k = 2; k <= parts; k++) {
-            largest = size[k] > size[largest] ? k : largest;
-        }
-        GridIndex[] index = new GridIndex[parts + 1];
-        PointSet[] points = new PointSet[parts + 1];
-        for (int k = 1; k <= parts; k++) {
-            points[k] = o1.subset(IntList.indicesOf(res.labels1, k));
-            index[k] = points[k].size() == 0 ? null : new GridIndex(points[k], Math.max(1.0, touch));
-        }
-        boolean[] drop = new boolean[parts + 1];
+        boolean[] drop = Hinges.unhinged(o1, res.labels1, res.motions, 2 * options.featureRadius(r, scale),
+                2 * options.growRadius(r), HINGE_SHARE);
         boolean any = false;
-        int[] sorted = java.util.Arrays.copyOfRange(size, 1, parts + 1);
-        java.util.Arrays.sort(sorted);
-        double small = HINGE_SHARE * sorted[sorted.length / 2];
-        for (int k = 1; k <= parts; k++) {
-            if (k == largest || index[k] == null || size[k] >= small) {
-                continue;
-            }
-            boolean hinged = false;
-            for (int j = 1; j <= parts && !hinged; j++) {
-                if (j == k || index[j] == null || !touches(points[k], index[j], touch)) {
-                    continue;
-                }
-                double[] q = RigidTransform.commonPoint(res.motions[k], res.motions[j], JointEstimator.MIN_PIVOT_ANGLE);
-                hinged = q == null || (index[k].anyWithin(q[0], q[1], near) && index[j].anyWithin(q[0], q[1], near));
-            }
-            drop[k] = !hinged;
-            any |= drop[k];
+        for (boolean d : drop) {
+            any |= d;
         }
         if (!any) {
             return found;
@@ -327,15 +292,6 @@ public final class FeaturePipeline {
 
     /** Only parts with fewer pose-1 points than this share of the median part are tested for a hinge. */
     static final double HINGE_SHARE = 1.0;
-
-    private static boolean touches(PointSet a, GridIndex b, double radius) {
-        for (int i = 0; i < a.size(); i++) {
-            if (b.anyWithin(a.x(i), a.y(i), radius)) {
-                return true;
-            }
-        }
-        return false;
-    }
 
     /**
      * The part that most pose-1 points within {@code radius} of a new part's
