@@ -12,7 +12,7 @@ final class Descriptors {
     final double[] histograms;
     final int bins;
 
-    private Descriptors(Normals normals, double[] histograms, int bins) {
+    Descriptors(Normals normals, double[] histograms, int bins) {
         this.normals = normals;
         this.histograms = histograms;
         this.bins = bins;

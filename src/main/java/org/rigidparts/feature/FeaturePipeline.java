@@ -198,14 +198,15 @@ public final class FeaturePipeline {
         double reach = CURVE_REACH * r, grow = options.growRadius(r);
         MissedParts missed = new MissedParts(o1, o2, d1.normals, d2.normals, tau, grow,
                 2 * options.featureRadius(r, scale), Math.max(r, 3.0), reach, options.minPartPoints(o1.size()));
-        CurveDistance pose2 = new CurveDistance(o2, reach);
         Refined best = found;
         for (int round = 0; round < MISSED_ROUNDS; round++) {
             boolean better = false;
-            List<int[]> pieces = missed.unexplainedPieces(best.result.labels1, best.result.labels2,
-                    best.result.motions);
+            GlobalRefinement.Result res = best.result;
+            boolean[] free2 = missed.unexplained(2, res.labels1, res.labels2, res.motions);
+            List<int[]> pieces = missed.unexplainedPieces(missed.unexplained(1, res.labels1, res.labels2,
+                    res.motions));
             for (int p = 0; p < Math.min(MISSED_PIECES, pieces.size()) && !better; p++) {
-                MissedParts.Proposal prop = missed.propose(pieces.get(p), pose2);
+                MissedParts.Proposal prop = missed.propose(pieces.get(p), free2);
                 if (prop == null) {
                     continue;
                 }

@@ -58,28 +58,33 @@ final class MissedParts {
     }
 
     /**
-     * The connected pieces of pose-1 points that their own part's motion does
-     * not carry onto its pose-2 points within tau, largest first, each of at
-     * least the smallest part's size.
+     * Which points of a pose their own part's motion does not carry onto the
+     * other pose's points of that part within tau (unassigned points too).
      */
-    List<int[]> unexplainedPieces(int[] labels1, int[] labels2, RigidTransform[] motions) {
-        boolean[] unexplained = new boolean[o1.size()];
+    boolean[] unexplained(int pose, int[] labels1, int[] labels2, RigidTransform[] motions) {
+        PointSet here = pose == 1 ? o1 : o2, there = pose == 1 ? o2 : o1;
+        int[] own = pose == 1 ? labels1 : labels2, other = pose == 1 ? labels2 : labels1;
+        boolean[] out = new boolean[here.size()];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = own[i] <= 0;
+        }
         for (int k = 1; k < motions.length; k++) {
-            int[] m2 = IntList.indicesOf(labels2, k);
-            CurveDistance target = m2.length == 0 ? null : new CurveDistance(o2.subset(m2), reach);
-            RigidTransform t = motions[k];
-            for (int i = 0; i < o1.size(); i++) {
-                if (labels1[i] == k) {
-                    double x = o1.x(i), y = o1.y(i);
-                    unexplained[i] = target == null
-                            || target.distanceAtMost(t.applyX(x, y), t.applyY(x, y), tau) >= tau;
+            int[] m = IntList.indicesOf(other, k);
+            CurveDistance target = m.length == 0 ? null : new CurveDistance(there.subset(m), reach);
+            RigidTransform t = pose == 1 ? motions[k] : motions[k].inverse();
+            for (int i = 0; i < out.length; i++) {
+                if (own[i] == k) {
+                    double x = here.x(i), y = here.y(i);
+                    out[i] = target == null || target.distanceAtMost(t.applyX(x, y), t.applyY(x, y), tau) >= tau;
                 }
             }
         }
-        for (int i = 0; i < o1.size(); i++) {
-            unexplained[i] |= labels1[i] <= 0;
-        }
-        RegionGrowing.Components c = RegionGrowing.grow(o1, new GridIndex(o1, growRadius), growRadius, unexplained);
+        return out;
+    }
+
+    /** The connected pieces of unexplained pose-1 points, largest first, each of at least a part's size. */
+    List<int[]> unexplainedPieces(boolean[] unexplained1) {
+        RegionGrowing.Components c = RegionGrowing.grow(o1, new GridIndex(o1, growRadius), growRadius, unexplained1);
         List<int[]> pieces = new ArrayList<>();
         for (int k = 0; k < c.count(); k++) {
             if (c.size(k) >= minPart) {
@@ -90,8 +95,21 @@ final class MissedParts {
         return pieces;
     }
 
-    /** The best patch hypothesis for a piece, or null when none explains at least a part's worth of it. */
-    Proposal propose(int[] piece, CurveDistance pose2) {
+    /**
+     * The patch hypothesis that carries most of a piece onto the unexplained
+     * pose-2 points, or null when none carries a part's worth. A missed part
+     * is unexplained in both poses; scoring against the explained points too
+     * would let a piece land on a part already found that looks alike, such
+     * as the other arm.
+     *
+     * @param unexplained2 the pose-2 points that may take the new part
+     */
+    Proposal propose(int[] piece, boolean[] unexplained2) {
+        int[] free2 = indicesOf(unexplained2);
+        if (free2.length < minPart) {
+            return null;
+        }
+        CurveDistance target = new CurveDistance(o2.subset(free2), reach);
         Subset src = new Subset(o1, piece, growRadius);
         int[] all2 = IntList.range(o2.size());
         Subset dst = new Subset(o2, all2, growRadius);
@@ -104,7 +122,7 @@ final class MissedParts {
             int count = 0;
             for (int i : piece) {
                 double x = o1.x(i), y = o1.y(i);
-                count += pose2.distanceAtMost(t.applyX(x, y), t.applyY(x, y), tau) < tau ? 1 : 0;
+                count += target.distanceAtMost(t.applyX(x, y), t.applyY(x, y), tau) < tau ? 1 : 0;
             }
             if (count > bestCount) {
                 bestCount = count;
@@ -121,18 +139,28 @@ final class MissedParts {
             double x = o1.x(i), y = o1.y(i);
             mx[k] = best.applyX(x, y);
             my[k] = best.applyY(x, y);
-            if (pose2.distanceAtMost(mx[k], my[k], tau) < tau) {
+            if (target.distanceAtMost(mx[k], my[k], tau) < tau) {
                 m1.add(i);
             }
         }
         PointSet moved = new PointSet(mx, my);
         GridIndex movedIndex = new GridIndex(moved, Math.max(1.0, tau));
         IntList m2 = new IntList();
-        for (int j = 0; j < o2.size(); j++) {
+        for (int j : free2) {
             if (movedIndex.anyWithin(o2.x(j), o2.y(j), tau)) {
                 m2.add(j);
             }
         }
         return new Proposal(m1.toArray(), m2.toArray(), best);
+    }
+
+    private static int[] indicesOf(boolean[] mask) {
+        IntList out = new IntList();
+        for (int i = 0; i < mask.length; i++) {
+            if (mask[i]) {
+                out.add(i);
+            }
+        }
+        return out.toArray();
     }
 }
