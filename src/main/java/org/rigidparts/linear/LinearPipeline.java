@@ -30,6 +30,14 @@ public final class LinearPipeline {
         return run(pose1, pose2, options, ProgressListener.NONE);
     }
 
+    /**
+     * The linear method thins only poses this many times larger than the
+     * feature method's working set: its matching threshold follows the
+     * resolution closely, so it keeps the input's own sampling as long as
+     * its cost allows (up to 3,000 points per pose by default).
+     */
+    static final int WORKING_FACTOR = 3;
+
     public static Segmentation run(PointSet pose1, PointSet pose2, SegmentationOptions options,
             ProgressListener progress) {
         return analyse(pose1, pose2, options, progress).segmentation();
@@ -40,7 +48,8 @@ public final class LinearPipeline {
             ProgressListener progress) {
         StageTimer timer = new StageTimer(progress);
         timer.begin("Removing noise", 0.0);
-        PreparedPair prepared = PreparedPair.prepare(pose1, pose2, options).thinned(options.workingPoints());
+        PreparedPair prepared = PreparedPair.prepare(pose1, pose2, options)
+                .thinned(WORKING_FACTOR * options.workingPoints());
         return run(prepared, options, progress, timer);
     }
 

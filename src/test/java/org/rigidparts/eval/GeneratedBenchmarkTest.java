@@ -34,13 +34,13 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 18/30, 0.881; medium 17/30, 0.897; hard 11/30, 0.869
-        RIGHT_FLOOR.put(Tier.EASY, 18);
-        RIGHT_FLOOR.put(Tier.MEDIUM, 17);
-        RIGHT_FLOOR.put(Tier.HARD, 11);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.876);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.892);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.864);
+        // measured (docs/benchmarks.md): easy 16/30, 0.873; medium 22/30, 0.917; hard 12/30, 0.862
+        RIGHT_FLOOR.put(Tier.EASY, 16);
+        RIGHT_FLOOR.put(Tier.MEDIUM, 22);
+        RIGHT_FLOOR.put(Tier.HARD, 12);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.870);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.915);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.860);
     }
 
     private static List<Score> scores;
@@ -77,8 +77,8 @@ class GeneratedBenchmarkTest {
         }
         java.util.Collections.sort(errors);
         double median = errors.get(errors.size() / 2);
-        // measured: 0.73 spacings over the 81 cases with joints; the target is 1.5
-        assertTrue(median <= 0.80, "median joint error " + median + " spacings");
+        // measured: 0.87 spacings over the cases with joints; the target is 1.5
+        assertTrue(median <= 0.90, "median joint error " + median + " spacings");
     }
 
     @Test
