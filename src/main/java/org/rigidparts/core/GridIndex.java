@@ -5,8 +5,16 @@ import java.util.function.IntConsumer;
 /**
  * A uniform grid over the points of a {@link PointSet}, for nearest-neighbour
  * and radius queries in expected O(1) each when the cell size is of the order
- * of the point spacing. Points are bucketed once by a counting sort, so the
- * index holds only int arrays.
+ * of the point spacing. Points are bucketed once, so the index holds only
+ * primitive arrays.
+ *
+ * <p>Hull points lie along curves, so most cells of a fine grid over a large
+ * canvas are empty. When the cells asked for would outnumber four per point,
+ * the occupied cells are kept in a hash table instead of an array (sparse
+ * mode), and the cells keep the size asked for: a hull of 200,000 points on a
+ * canvas 40,000 px wide still gets cells of a few pixels. A coarse index over
+ * the same points then answers the queries that would look at many cells
+ * (far nearest-point queries, large radii).
  */
 public final class GridIndex {
     private final PointSet points;
@@ -15,11 +23,24 @@ public final class GridIndex {
     private final double originY;
     private final int nx;
     private final int ny;
-    /** cellStart[c] .. cellStart[c+1]-1 are the slots of cell c in {@link #items}. */
+    /** Dense mode: cellStart[c] .. cellStart[c+1]-1 are the slots of cell c in {@link #items}. */
     private final int[] cellStart;
     private final int[] items;
+    /** Sparse mode: open addressing from cell number to its slots [start, end); key -1 is empty. */
+    private final long[] tableKey;
+    private final int[] tableStart;
+    private final int[] tableEnd;
+    private final int tableMask;
+    private final GridIndex coarse;
+
+    /** Rings of fine cells a sparse index looks at itself; wider queries go to its coarse index. */
+    private static final int FINE_RINGS = 12;
 
     public GridIndex(PointSet points, double cellSize) {
+        this(points, cellSize, false);
+    }
+
+    private GridIndex(PointSet points, double cellSize, boolean denseOnly) {
         if (!(cellSize > 0)) {
             throw new IllegalArgumentException("cell size must be positive: " + cellSize);
         }
@@ -29,31 +50,107 @@ public final class GridIndex {
         if (n == 0) {
             b = new double[] {0, 0, 0, 0};
         }
-        // Keep the grid to at most ~4n cells so memory stays linear even for a poor cell size.
-        double area = Math.max(1.0, (b[2] - b[0] + 1) * (b[3] - b[1] + 1));
-        double minCell = Math.sqrt(area / Math.max(4.0 * n, 1.0));
-        this.cellSize = Math.max(cellSize, minCell);
         this.originX = b[0];
         this.originY = b[1];
+        // A dense array of at most ~4n cells keeps memory linear even for a poor cell size.
+        double area = Math.max(1.0, (b[2] - b[0] + 1) * (b[3] - b[1] + 1));
+        double minCell = Math.sqrt(area / Math.max(4.0 * n, 1.0));
+        long fineX = (long) Math.floor((b[2] - b[0]) / cellSize) + 1, fineY = (long) Math.floor((b[3] - b[1]) / cellSize) + 1;
+        boolean sparse = !denseOnly && cellSize < minCell && n < (1 << 24) && fineX * fineY < (1L << 39)
+                && fineX < Integer.MAX_VALUE && fineY < Integer.MAX_VALUE;
+        this.cellSize = sparse ? cellSize : Math.max(cellSize, minCell);
         this.nx = (int) Math.floor((b[2] - b[0]) / this.cellSize) + 1;
         this.ny = (int) Math.floor((b[3] - b[1]) / this.cellSize) + 1;
-        int cells = nx * ny;
-        cellStart = new int[cells + 1];
-        int[] cellOf = new int[n];
+        if (!sparse) {
+            int cells = nx * ny;
+            cellStart = new int[cells + 1];
+            int[] cellOf = new int[n];
+            for (int i = 0; i < n; i++) {
+                int c = (int) cellIndex(points.x(i), points.y(i));
+                cellOf[i] = c;
+                cellStart[c + 1]++;
+            }
+            for (int c = 0; c < cells; c++) {
+                cellStart[c + 1] += cellStart[c];
+            }
+            items = new int[n];
+            int[] fill = new int[cells];
+            for (int i = 0; i < n; i++) {
+                int c = cellOf[i];
+                items[cellStart[c] + fill[c]++] = i;
+            }
+            tableKey = null;
+            tableStart = null;
+            tableEnd = null;
+            tableMask = 0;
+            coarse = null;
+            return;
+        }
+        cellStart = null;
+        // sort the points by cell: cell number above, point index below
+        long[] order = new long[n];
         for (int i = 0; i < n; i++) {
-            int c = cellIndex(points.x(i), points.y(i));
-            cellOf[i] = c;
-            cellStart[c + 1]++;
+            order[i] = cellIndex(points.x(i), points.y(i)) << 24 | i;
         }
-        for (int c = 0; c < cells; c++) {
-            cellStart[c + 1] += cellStart[c];
-        }
+        java.util.Arrays.sort(order);
         items = new int[n];
-        int[] fill = new int[cells];
-        for (int i = 0; i < n; i++) {
-            int c = cellOf[i];
-            items[cellStart[c] + fill[c]++] = i;
+        int distinct = 0;
+        for (int k = 0; k < n; k++) {
+            items[k] = (int) (order[k] & 0xffffff);
+            distinct += k == 0 || (order[k] >>> 24) != (order[k - 1] >>> 24) ? 1 : 0;
         }
+        int capacity = Integer.highestOneBit(Math.max(4, 2 * distinct)) << 1;
+        tableKey = new long[capacity];
+        tableStart = new int[capacity];
+        tableEnd = new int[capacity];
+        tableMask = capacity - 1;
+        java.util.Arrays.fill(tableKey, -1L);
+        for (int k = 0; k < n; ) {
+            long c = order[k] >>> 24;
+            int end = k;
+            while (end < n && (order[end] >>> 24) == c) {
+                end++;
+            }
+            int slot = slotOf(c);
+            while (tableKey[slot] != -1L) {
+                slot = (slot + 1) & tableMask;
+            }
+            tableKey[slot] = c;
+            tableStart[slot] = k;
+            tableEnd[slot] = end;
+            k = end;
+        }
+        coarse = new GridIndex(points, minCell, true);
+    }
+
+    private int slotOf(long cell) {
+        long h = cell * 0x9E3779B97F4A7C15L;
+        return (int) (h >>> 40) & tableMask;
+    }
+
+    /** The slot of an occupied cell in the sparse table, -1 for an empty cell. */
+    private int find(long cell) {
+        int slot = slotOf(cell);
+        while (true) {
+            long k = tableKey[slot];
+            if (k == cell) {
+                return slot;
+            }
+            if (k == -1L) {
+                return -1;
+            }
+            slot = (slot + 1) & tableMask;
+        }
+    }
+
+    /** First slot in {@link #items} of cell (gx, gy), packed with the end: start << 32 | end. */
+    private long range(int gx, int gy) {
+        if (cellStart != null) {
+            int c = gy * nx + gx;
+            return (long) cellStart[c] << 32 | cellStart[c + 1];
+        }
+        int slot = find((long) gy * nx + gx);
+        return slot < 0 ? 0L : (long) tableStart[slot] << 32 | tableEnd[slot];
     }
 
     /** An index whose cell size suits the point density when the spacing is not yet known. */
@@ -73,10 +170,10 @@ public final class GridIndex {
         return cellSize;
     }
 
-    private int cellIndex(double x, double y) {
+    private long cellIndex(double x, double y) {
         int cx = clamp((int) Math.floor((x - originX) / cellSize), nx);
         int cy = clamp((int) Math.floor((y - originY) / cellSize), ny);
-        return cy * nx + cx;
+        return (long) cy * nx + cx;
     }
 
     private static int clamp(int v, int n) {
@@ -124,6 +221,16 @@ public final class GridIndex {
         if (items.length == 0 || (items.length == 1 && exclude == items[0])) {
             return -1;
         }
+        // sparse: the fine cells for a query bounded to a few of them, else the coarse index;
+        // both give the exact answer, the fine cells with fewer points to look at
+        if (coarse == null || maxDistance <= FINE_RINGS * cellSize) {
+            return rings(qx, qy, exclude, maxDistance);
+        }
+        return coarse.search(qx, qy, exclude, maxDistance);
+    }
+
+    /** The ring search, over the rings within {@code maxDistance}. */
+    private int rings(double qx, double qy, int exclude, double maxDistance) {
         int cx = (int) Math.floor((qx - originX) / cellSize);
         int cy = (int) Math.floor((qy - originY) / cellSize);
         // Chebyshev distance, in cells, from the query cell to the grid.
@@ -145,8 +252,8 @@ public final class GridIndex {
                     if (gx < 0 || gx >= nx) {
                         continue;
                     }
-                    int c = gy * nx + gx;
-                    for (int s = cellStart[c]; s < cellStart[c + 1]; s++) {
+                    long range = range(gx, gy);
+                    for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
                         int i = items[s];
                         if (i == exclude) {
                             continue;
@@ -173,6 +280,10 @@ public final class GridIndex {
         if (items.length == 0) {
             return;
         }
+        if (coarse != null && radius > FINE_RINGS * cellSize) {
+            coarse.forEachWithin(qx, qy, radius, action);
+            return;
+        }
         double r2 = radius * radius;
         int x0 = (int) Math.floor((qx - radius - originX) / cellSize);
         int x1 = (int) Math.floor((qx + radius - originX) / cellSize);
@@ -184,8 +295,8 @@ public final class GridIndex {
         y1 = Math.min(ny - 1, y1);
         for (int gy = y0; gy <= y1; gy++) {
             for (int gx = x0; gx <= x1; gx++) {
-                int c = gy * nx + gx;
-                for (int s = cellStart[c]; s < cellStart[c + 1]; s++) {
+                long range = range(gx, gy);
+                for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
                     int i = items[s];
                     double dx = points.x(i) - qx, dy = points.y(i) - qy;
                     if (dx * dx + dy * dy <= r2) {

@@ -158,11 +158,15 @@ public final class PreparedPair {
         if (full == null) {
             return objectLabels.clone();
         }
-        PointSet work = object(pose), all = full.object(pose);
-        GridIndex index = new GridIndex(work, Math.max(1.0, resolution));
-        int[] out = new int[all.size()];
-        for (int k = 0; k < all.size(); k++) {
-            out[k] = objectLabels[index.nearest(all.x(k), all.y(k))];
+        return carry(object(pose), objectLabels, full.object(pose), resolution);
+    }
+
+    /** Labels of {@code from} carried to the points {@code to}: each takes its nearest point's label. */
+    public static int[] carry(PointSet from, int[] labels, PointSet to, double spacing) {
+        GridIndex index = new GridIndex(from, Math.max(1.0, spacing));
+        int[] out = new int[to.size()];
+        for (int k = 0; k < to.size(); k++) {
+            out[k] = labels[index.nearest(to.x(k), to.y(k))];
         }
         return out;
     }

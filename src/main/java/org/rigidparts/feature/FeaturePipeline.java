@@ -81,13 +81,14 @@ public final class FeaturePipeline {
             refined = addMissedParts(o1, o2, d1, d2, refined, options, r, scale, tau);
             refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
             timer.begin("Refining motions", 0.95);
-            if (prep.isThinned()) {
-                timer.begin("Full-resolution polish", 0.97);
-                refined = polish(prep, refined, options);
-            }
         }
-        // after the polish, labels are per point of the full (unthinned) pair
-        PreparedPair labelled = refined != null ? prep.full() : prep;
+        // the polish labels the points of a finer set, every point up to POLISH_FACTOR working sets
+        PreparedPair labelled = prep;
+        if (refined != null && prep.isThinned()) {
+            timer.begin("Full-resolution polish", 0.97);
+            labelled = prep.full().thinned(POLISH_FACTOR * options.workingPoints());
+            refined = polish(prep, labelled, refined, options);
+        }
         if (refined != null) {
             labels1 = refined.result.labels1;
             labels2 = refined.result.labels2;
@@ -130,6 +131,15 @@ public final class FeaturePipeline {
             this.result = result;
             this.joints = joints;
             this.links = links;
+        }
+
+        /** Each joint's position, {x1, y1, x2, y2}, in the order of {@link #links}: a new list. */
+        List<double[]> jointPositions() {
+            List<double[]> at = new ArrayList<>();
+            for (Joint j : joints) {
+                at.add(new double[] {j.x1(), j.y1(), j.x2(), j.y2()});
+            }
+            return at;
         }
     }
 
@@ -221,10 +231,7 @@ public final class FeaturePipeline {
                 RigidTransform[] m = java.util.Arrays.copyOf(best.result.motions, added + 1);
                 m[added] = prop.motion;
                 List<int[]> links = new ArrayList<>(best.links);
-                List<double[]> at = new ArrayList<>();
-                for (Joint j : best.joints) {
-                    at.add(new double[] {j.x1(), j.y1(), j.x2(), j.y2()});
-                }
+                List<double[]> at = best.jointPositions();
                 double[] contact = contactWithNeighbour(o1, l1, prop.members1, added, 2 * grow);
                 if (contact != null) {
                     links.add(new int[] {(int) contact[2], added});
@@ -279,13 +286,12 @@ public final class FeaturePipeline {
             l2[j] = renumber[res.labels2[j]];
         }
         List<int[]> links = new ArrayList<>();
-        List<double[]> at = new ArrayList<>();
+        List<double[]> at = new ArrayList<>(), positions = found.jointPositions();
         for (int k = 0; k < found.links.size(); k++) {
             int a = renumber[found.links.get(k)[0]], b = renumber[found.links.get(k)[1]];
             if (a > 0 && b > 0) {
-                Joint j = found.joints.get(k);
                 links.add(new int[] {a, b});
-                at.add(new double[] {j.x1(), j.y1(), j.x2(), j.y2()});
+                at.add(positions.get(k));
             }
         }
         return refine(o1, o2, kept.toArray(new RigidTransform[0]), links, at, l1, l2, options, r, tau);
@@ -330,17 +336,23 @@ public final class FeaturePipeline {
      * the working points as the start. Motions and labels near the joints
      * then have the input's own precision.
      */
-    private static Refined polish(PreparedPair thinned, Refined found, SegmentationOptions options) {
-        PreparedPair full = thinned.full();
-        PointSet f1 = full.object(1), f2 = full.object(2);
-        int[] l1 = thinned.fullLabels(1, found.result.labels1), l2 = thinned.fullLabels(2, found.result.labels2);
-        List<double[]> at = new ArrayList<>();
-        for (Joint j : found.joints) {
-            at.add(new double[] {j.x1(), j.y1(), j.x2(), j.y2()});
-        }
-        double r = full.resolution();
+    private static Refined polish(PreparedPair working, PreparedPair target, Refined found,
+            SegmentationOptions options) {
+        PointSet f1 = target.object(1), f2 = target.object(2);
+        int[] l1 = PreparedPair.carry(working.object(1), found.result.labels1, f1, working.resolution());
+        int[] l2 = PreparedPair.carry(working.object(2), found.result.labels2, f2, working.resolution());
+        List<double[]> at = found.jointPositions();
+        double r = target.resolution();
         return refine(f1, f2, found.result.motions, found.links, at, l1, l2, options, r, residualThreshold(f1, f2, r));
     }
+
+    /**
+     * The polish runs on every point up to this many working sets, and on a
+     * set thinned to that size above: the refinement costs about the points
+     * times the parts, so a 200,000-point hull is polished at 4,000 points
+     * and labelled from them.
+     */
+    static final int POLISH_FACTOR = 4;
 
     private static RigidTransform[] motions(List<DetectedPart> detected) {
         RigidTransform[] m = new RigidTransform[detected.size() + 1];

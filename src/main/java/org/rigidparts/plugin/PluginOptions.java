@@ -29,6 +29,8 @@ public final class PluginOptions {
         {"Min_weight", "0.3"},
         {"Match_threshold (px^2)", "auto"},
         {"Seed", "1"},
+        {"Working_points (per pose; all = every point)",
+            String.valueOf(SegmentationOptions.DEFAULT_WORKING_POINTS)},
     };
 
     final String method;
@@ -119,6 +121,12 @@ public final class PluginOptions {
             double seed = number(o, "seed", true);
             if (!Double.isNaN(seed)) {
                 b.seed((long) seed);
+            }
+            String working = Macro.getValue(o, "working_points", "");
+            if (working.equalsIgnoreCase("all")) {
+                b.workingPoints(0);
+            } else if (!working.isEmpty() && !working.equalsIgnoreCase("auto")) {
+                b.workingPoints((int) number(o, "working_points", false));
             }
         } catch (IllegalArgumentException e) {
             throw new InputException(Character.toUpperCase(e.getMessage().charAt(0)) + e.getMessage().substring(1)

@@ -57,6 +57,37 @@ class GridIndexTest {
     }
 
     @Test
+    void aFineGridOverAWideSparseCanvasAnswersLikeBruteForce() {
+        // a thin ring 20,000 px across: four cells per point would make cells of about 100 px
+        PointSet ring = CurveDistanceTest.circle(10_000, 1, 0);
+        GridIndex index = new GridIndex(ring, 2);
+        assertEquals(2, index.cellSize(), 0, "the cells keep the size asked for");
+        Random q = new Random(8);
+        for (int t = 0; t < 300; t++) {
+            // near the ring, and far inside and outside it
+            double ang = q.nextDouble() * 2 * Math.PI, rad = t % 3 == 0 ? q.nextDouble() * 14_000 : 10_000 + q.nextGaussian() * 20;
+            double x = 100 + rad * Math.cos(ang), y = 100 + rad * Math.sin(ang);
+            int best = 0;
+            for (int i = 1; i < ring.size(); i++) {
+                if (d2(ring, i, x, y) < d2(ring, best, x, y)) {
+                    best = i;
+                }
+            }
+            assertEquals(d2(ring, best, x, y), d2(ring, index.nearest(x, y), x, y), 1e-6);
+            double limit = q.nextDouble() * 60;
+            assertEquals(d2(ring, best, x, y) <= limit * limit, index.anyWithin(x, y, limit));
+            java.util.Set<Integer> found = new java.util.HashSet<>();
+            double radius = q.nextDouble() * 80;
+            index.forEachWithin(x, y, radius, found::add);
+            int expected = 0;
+            for (int i = 0; i < ring.size(); i++) {
+                expected += d2(ring, i, x, y) <= radius * radius ? 1 : 0;
+            }
+            assertEquals(expected, found.size());
+        }
+    }
+
+    @Test
     void nearestExcludingSkipsTheQueryPoint() {
         PointSet p = new PointSet(new double[] {0, 5, 20}, new double[] {0, 0, 0});
         GridIndex index = new GridIndex(p, 2);

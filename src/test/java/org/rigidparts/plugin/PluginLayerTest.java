@@ -41,6 +41,11 @@ class PluginLayerTest {
                 assertThrows(InputException.class, () -> PluginOptions.parse("method=fast")).getMessage());
         assertEquals("\"big\" is not a number or auto for feature_radius.",
                 assertThrows(InputException.class, () -> PluginOptions.parse("feature_radius=big")).getMessage());
+        assertEquals(1000, PluginOptions.parse("").options.workingPoints());
+        assertEquals(0, PluginOptions.parse("working_points=all").options.workingPoints());
+        assertEquals(2500, PluginOptions.parse("working_points=2500").options.workingPoints());
+        assertEquals("Working points must be 0 (all) or at least 100: 50.",
+                assertThrows(InputException.class, () -> PluginOptions.parse("working_points=50")).getMessage());
     }
 
     @Test
