@@ -1,6 +1,5 @@
 package org.rigidparts.bench;
 
-import ij.IJ;
 import ij.ImagePlus;
 import ij.gui.Plot;
 import java.awt.Color;
@@ -162,7 +161,7 @@ public final class ScalingRun {
         plot.addLegend(legend.toString().trim(), "top-left");
         ImagePlus imp = plot.getImagePlus();
         png.getParentFile().mkdirs();
-        IJ.saveAs(imp, "png", png.getPath());
+        new ij.io.FileSaver(imp).saveAsPng(png.getPath());
     }
 
     /** Replaces the text between {@code <!-- key:begin -->} and {@code <!-- key:end -->}. */
@@ -182,46 +181,86 @@ public final class ScalingRun {
 
         static String markdown(File csv) throws IOException {
             List<String> lines = Files.readAllLines(csv.toPath(), StandardCharsets.UTF_8);
-            List<String[]> rows = new ArrayList<>();
-            for (String line : lines) {
-                rows.add(parse(line));
-            }
-            String[] head = rows.get(0);
-            int name = col(head, "Benchmark"), score = col(head, "Score"), error = col(head, "Score Error (99.9%)"),
-                    unit = col(head, "Unit"), mode = col(head, "Mode");
-            List<Integer> params = new ArrayList<>();
-            for (int k = 0; k < head.length; k++) {
-                if (head[k].startsWith("Param: ")) {
-                    params.add(k);
+            String[] head = parse(lines.get(0));
+            int name = col(head, "Benchmark"), score = col(head, "Score"), error = col(head, "Score Error (99.9%)");
+            int method = col(head, "Param: method"), workload = col(head, "Param: workload"),
+                    size = col(head, "Param: size");
+            // pipelines: workload -> method -> {mean, error, median}; stages: stage -> size -> {mean, error}
+            java.util.Map<String, java.util.Map<String, String[]>> pipelines = new java.util.LinkedHashMap<>();
+            java.util.Map<String, java.util.Map<String, String[]>> stages = new java.util.LinkedHashMap<>();
+            List<String> sizes = new ArrayList<>();
+            for (String line : lines.subList(1, lines.size())) {
+                String[] r = parse(line);
+                String bench = r[name];
+                if (bench.contains("PipelineBenchmark.segment")) {
+                    String[] cell = pipelines.computeIfAbsent(r[workload], k -> new java.util.LinkedHashMap<>())
+                            .computeIfAbsent(r[method], k -> new String[3]);
+                    if (bench.endsWith(":p0.50")) {
+                        cell[2] = number(r[score]);
+                    } else if (!bench.contains(":")) {
+                        cell[0] = number(r[score]);
+                        cell[1] = number(r[error]);
+                    }
+                } else if (bench.contains("StageBenchmark.") && !bench.contains(":")) {
+                    String stage = bench.substring(bench.lastIndexOf('.') + 1);
+                    stages.computeIfAbsent(stage, k -> new java.util.LinkedHashMap<>())
+                            .put(r[size], new String[] {number(r[score]), number(r[error])});
+                    if (!sizes.contains(r[size])) {
+                        sizes.add(r[size]);
+                    }
                 }
             }
             StringBuilder b = new StringBuilder();
-            b.append("Measured by JMH (").append(machine()).append("; one thread, warm JVM).\n\n");
-            b.append("| benchmark |");
-            for (int p : params) {
-                b.append(' ').append(head[p].substring("Param: ".length())).append(" |");
-            }
-            b.append(" mode | score | ± 99.9 % | unit |\n|---|");
-            for (int k = 0; k < params.size(); k++) {
-                b.append("---|");
-            }
-            b.append("---|---:|---:|---|\n");
-            for (String[] r : rows.subList(1, rows.size())) {
-                String bench = r[name].substring(r[name].lastIndexOf('.', r[name].lastIndexOf('.') - 1) + 1);
-                b.append("| ").append(bench).append(" |");
-                for (int p : params) {
-                    b.append(' ').append(r[p]).append(" |");
+            b.append("Measured by JMH (").append(machine()).append("; one thread, warm JVM; ")
+                    .append("ms per pose pair, mean ± 99.9 % interval, and the median).\n\n");
+            b.append("| workload | feature: mean | feature: median | linear: mean | linear: median |\n");
+            b.append("|---|---:|---:|---:|---:|\n");
+            for (java.util.Map.Entry<String, java.util.Map<String, String[]>> e : pipelines.entrySet()) {
+                b.append("| ").append(workloadName(e.getKey())).append(" |");
+                for (String m : new String[] {"feature", "linear"}) {
+                    String[] c = e.getValue().get(m);
+                    b.append(c == null ? " | |" : " " + c[0] + " ± " + c[1] + " | " + c[2] + " |");
                 }
-                b.append(' ').append(r[mode]).append(" | ").append(number(r[score])).append(" | ")
-                        .append(number(r[error])).append(" | ").append(r[unit]).append(" |\n");
+                b.append('\n');
+            }
+            b.append("\nStages of the feature pipeline (`StageBenchmark`, ms per call, mean ± 99.9 %) on ")
+                    .append("generated puppet pairs of this many hull pixels per pose. Cleaning, thinning and ")
+                    .append("region growing see every point; the other stages run on the working set, as ")
+                    .append("in the pipeline.\n\n| stage |");
+            for (String z : sizes) {
+                b.append(' ').append(String.format(Locale.ROOT, "%,d", Integer.parseInt(z))).append(" |");
+            }
+            b.append("\n|---|");
+            for (int k = 0; k < sizes.size(); k++) {
+                b.append("---:|");
+            }
+            b.append('\n');
+            for (java.util.Map.Entry<String, java.util.Map<String, String[]>> e : stages.entrySet()) {
+                b.append("| ").append(e.getKey()).append(" |");
+                for (String z : sizes) {
+                    String[] c = e.getValue().get(z);
+                    b.append(c == null ? " |" : " " + c[0] + " ± " + c[1] + " |");
+                }
+                b.append('\n');
             }
             return b.toString();
+        }
+
+        private static String workloadName(String w) {
+            switch (w) {
+                case "ab3":
+                    return "ArticulatedBody3 (thesis, 378 points per pose)";
+                case "puppet":
+                    return "puppet-arms-dense (about 2,700 points per pose)";
+                default:
+                    return String.format(Locale.ROOT, "generated puppet, %,d points per pose", Integer.parseInt(w));
+            }
         }
 
         private static String number(String s) {
             try {
                 double v = Double.parseDouble(s);
-                return Double.isNaN(v) ? "" : String.format(Locale.ROOT, v < 10 ? "%.3f" : "%.1f", v);
+                return Double.isNaN(v) ? "" : String.format(Locale.ROOT, v < 1 ? "%.3f" : v < 100 ? "%.1f" : "%.0f", v);
             } catch (NumberFormatException e) {
                 return s;
             }
