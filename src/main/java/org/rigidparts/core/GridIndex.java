@@ -35,8 +35,6 @@ public final class GridIndex {
 
     /** Rings of fine cells a sparse index looks at itself; wider queries go to its coarse index. */
     private static final int FINE_RINGS = 12;
-    /** Rings of fine cells tried first by a wide query of a sparse index. */
-    private static final int NEAR_RINGS = 2;
 
     public GridIndex(PointSet points, double cellSize) {
         this(points, cellSize, false);
@@ -227,16 +225,6 @@ public final class GridIndex {
         // both give the exact answer, the fine cells with fewer points to look at
         if (coarse == null || maxDistance <= FINE_RINGS * cellSize) {
             return rings(qx, qy, exclude, maxDistance);
-        }
-        // most wide queries still have a point close by: try the fine cells near the query first;
-        // unvisited cells lie more than NEAR_RINGS cells away, so a point that close is the answer
-        double near = NEAR_RINGS * cellSize;
-        int best = rings(qx, qy, exclude, near);
-        if (best >= 0) {
-            double dx = points.x(best) - qx, dy = points.y(best) - qy;
-            if (dx * dx + dy * dy <= near * near) {
-                return best;
-            }
         }
         return coarse.search(qx, qy, exclude, maxDistance);
     }
