@@ -63,11 +63,13 @@ final class SegmentCommand extends Command {
                 failures++;
             }
         }
+        // a single stack gets the threads for its own runs from RANSAC's runners-up instead
+        SegmentationOptions perJob = jobs.size() == 1 ? options.toBuilder().threads(threads).build() : options;
         ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())));
         try {
             List<Future<Outcome>> pending = new ArrayList<>();
             for (Job job : jobs) {
-                pending.add(pool.submit(() -> segment(job, method, options)));
+                pending.add(pool.submit(() -> segment(job, method, perJob)));
             }
             for (int k = 0; k < jobs.size(); k++) {
                 failures += report(jobs.get(k), await(pending.get(k)), options, report) ? 0 : 1;

@@ -44,6 +44,7 @@ public final class SegmentationOptions {
     private final boolean refine;
     private final boolean patchHypotheses;
     private final int workingPoints;
+    private final int threads;
 
     private SegmentationOptions(Builder b) {
         this.noiseKeepFraction = b.noiseKeepFraction;
@@ -78,6 +79,7 @@ public final class SegmentationOptions {
         this.refine = b.refine;
         this.patchHypotheses = b.patchHypotheses;
         this.workingPoints = b.workingPoints;
+        this.threads = b.threads;
     }
 
     public static SegmentationOptions defaults() {
@@ -122,6 +124,7 @@ public final class SegmentationOptions {
         b.refine = refine;
         b.patchHypotheses = patchHypotheses;
         b.workingPoints = workingPoints;
+        b.threads = threads;
         return b;
     }
 
@@ -347,6 +350,15 @@ public final class SegmentationOptions {
     }
 
     /**
+     * Threads one segmentation may use (default 1): the feature method runs
+     * its discoveries from RANSAC's runners-up side by side. The result does
+     * not depend on it. Batches run one file per thread instead.
+     */
+    public int threads() {
+        return threads;
+    }
+
+    /**
      * The thesis's own choices for the feature method (chapter 4): largest
      * overlapping cluster only, no erosion, greedy joint rotation about the
      * contact estimates. Thresholds stay derived from the data.
@@ -427,6 +439,7 @@ public final class SegmentationOptions {
         private boolean refine = true;
         private boolean patchHypotheses = true;
         private int workingPoints = DEFAULT_WORKING_POINTS;
+        private int threads = 1;
 
         private Builder() {
         }
@@ -448,6 +461,11 @@ public final class SegmentationOptions {
 
         public Builder patchHypotheses(boolean v) {
             patchHypotheses = v;
+            return this;
+        }
+
+        public Builder threads(int v) {
+            threads = atLeastOne("threads", v);
             return this;
         }
 

@@ -33,6 +33,20 @@ public final class StageTimer {
         }
     }
 
+    /** The listener's cancel flag without its progress: for work running beside the main thread. */
+    public ProgressListener cancelOnly() {
+        return new ProgressListener() {
+            @Override
+            public void progress(String stage, double fraction) {
+            }
+
+            @Override
+            public boolean isCancelled() {
+                return progress.isCancelled();
+            }
+        };
+    }
+
     public Map<String, Double> millis() {
         end();
         return millis;

@@ -63,15 +63,10 @@ public final class FeaturePipeline {
             refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
             // Several first parts: the discovery hangs on its first part, so start again from
             // RANSAC's runners-up and keep the segmentation that explains the points best.
-            for (int v = 1; v <= LrpRansac.ALTERNATIVES; v++) {
-                IterativeSegmentation alt = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
-                        new FeatureDiagnostics(), timer, v, shared);
-                List<DetectedPart> found = alt.run();
-                if (!alt.variantFound()) {
-                    break;
+            for (Refined other : alternatives(o1, o2, d1, d2, options, r, scale, tau, timer, shared)) {
+                if (other == null) {
+                    break; // RANSAC had no more runners-up
                 }
-                Refined other = refine(o1, o2, found, alt.labels(1), alt.labels(2), options, r, tau);
-                other = dropUnhinged(o1, o2, other, options, r, scale, tau);
                 if (other.result.energy < refined.result.energy) {
                     refined = other;
                 }
@@ -190,6 +185,70 @@ public final class FeaturePipeline {
             kept.add(new int[] {parent, child});
         }
         return new Refined(res, joints, kept);
+    }
+
+    /**
+     * The segmentations from RANSAC's runners-up, in their order; null from
+     * the first runner-up RANSAC did not have. They read only what the first
+     * run left in {@code shared}, so with more than one thread they run side
+     * by side, each with its own timer, and give the same results.
+     */
+    private static Refined[] alternatives(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2,
+            SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
+            IterativeSegmentation.Shared shared) {
+        int n = LrpRansac.ALTERNATIVES;
+        Refined[] out = new Refined[n];
+        int threads = Math.min(n, options.threads());
+        if (threads <= 1) {
+            for (int v = 1; v <= n; v++) {
+                out[v - 1] = alternative(o1, o2, d1, d2, options, r, scale, tau, timer, shared, v);
+                if (out[v - 1] == null) {
+                    break;
+                }
+            }
+            return out;
+        }
+        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(threads, job -> {
+            Thread t = new Thread(job, "rigid-parts runner-up");
+            t.setDaemon(true);
+            return t;
+        });
+        // the wall time of the runs side by side; their own stage times would add up to more
+        timer.begin("Runners-up, " + threads + " threads", 0.7);
+        try {
+            List<java.util.concurrent.Future<Refined>> pending = new ArrayList<>();
+            for (int v = 1; v <= n; v++) {
+                final int variant = v;
+                final StageTimer own = new StageTimer(timer.cancelOnly());
+                pending.add(pool.submit(() -> alternative(o1, o2, d1, d2, options, r, scale, tau, own, shared,
+                        variant)));
+            }
+            for (int v = 0; v < n; v++) {
+                out[v] = pending.get(v).get();
+            }
+            return out;
+        } catch (java.util.concurrent.ExecutionException e) {
+            Throwable cause = e.getCause();
+            throw cause instanceof RuntimeException ? (RuntimeException) cause : new IllegalStateException(cause);
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new org.rigidparts.core.CancelledException();
+        } finally {
+            pool.shutdownNow();
+        }
+    }
+
+    private static Refined alternative(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2,
+            SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
+            IterativeSegmentation.Shared shared, int variant) {
+        IterativeSegmentation alt = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
+                new FeatureDiagnostics(), timer, variant, shared);
+        List<DetectedPart> found = alt.run();
+        if (!alt.variantFound()) {
+            return null;
+        }
+        Refined other = refine(o1, o2, found, alt.labels(1), alt.labels(2), options, r, tau);
+        return dropUnhinged(o1, o2, other, options, r, scale, tau);
     }
 
     /** Rounds of missed-part proposals at most, and pieces tried per round. */

@@ -124,8 +124,8 @@ final class IterativeSegmentation {
             return null;
         }
         Search search = first && shared.first != null ? shared.first : search(cand1, cand2, rng, first);
-        if (first) {
-            shared.first = search;
+        if (first && shared.first == null) {
+            shared.first = search; // set by the first run only; the runs from runners-up read it
         }
         Subset src = search.src, dst = search.dst;
         LrpRansac.Result res = search.result;

@@ -134,6 +134,8 @@ public final class PluginOptions {
         }
         boolean label = o.contains("label_stack ");
         boolean tables = macroOptions == null || o.contains("results_tables ");
+        // one image at a time: its runs from RANSAC's runners-up may use every core
+        b.threads(Math.max(1, Runtime.getRuntime().availableProcessors()));
         return new PluginOptions(method, b.build(), label, tables, o.contains("debug_overlays "));
     }
 

@@ -62,6 +62,23 @@ class FeaturePipelineTest {
     }
 
     @Test
+    void runnersUpSideBySideGiveTheSameResultAsOneThread() {
+        org.rigidparts.imagej.CaseFiles c = org.rigidparts.imagej.CaseFiles.read(
+                new java.io.File(org.rigidparts.TestFiles.testData(), "puppet-rotated-traced.tif"));
+        SegmentationOptions one = SegmentationOptions.defaults(), three = one.toBuilder().threads(3).build();
+        Segmentation a = FeaturePipeline.run(c.points(1), c.points(2), one, ProgressListener.NONE);
+        Segmentation b = FeaturePipeline.run(c.points(1), c.points(2), three, ProgressListener.NONE);
+        assertArrayEquals(a.labels(1), b.labels(1));
+        assertArrayEquals(a.labels(2), b.labels(2));
+        assertEquals(a.parts().size(), b.parts().size());
+        for (int k = 0; k < a.parts().size(); k++) {
+            assertEquals(a.parts().get(k).transform().angle(), b.parts().get(k).transform().angle(), 0);
+        }
+        assertEquals(a.joints().size(), b.joints().size());
+        assertTrue(b.stageMillis().containsKey("Runners-up, 3 threads"), b.stageMillis().toString());
+    }
+
+    @Test
     void sameInputAndSeedGiveIdenticalOutput() {
         RenderedPose[] p = poses();
         SegmentationOptions o = SegmentationOptions.builder().seed(42).build();
