@@ -75,6 +75,9 @@ public final class FeaturePipeline {
             timer.begin("Missed parts", 0.93);
             refined = addMissedParts(o1, o2, d1, d2, refined, options, r, scale, tau);
             refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
+            timer.begin("Pruning parts", 0.94);
+            refined = PartPruning.pruned(refined, f -> f.result.labels1, f -> f.result.partCount(),
+                    f -> f.result.energy, (f, drop) -> without(o1, o2, f, drop, options, r, tau));
             timer.begin("Refining motions", 0.95);
         }
         // the polish labels the points of a finer set, every point up to POLISH_FACTOR working sets
@@ -317,16 +320,20 @@ public final class FeaturePipeline {
     private static Refined dropUnhinged(PointSet o1, PointSet o2, Refined found, SegmentationOptions options,
             double r, double scale, double tau) {
         GlobalRefinement.Result res = found.result;
-        int parts = res.motions.length - 1;
         boolean[] drop = Hinges.unhinged(o1, res.labels1, res.motions, 2 * options.featureRadius(r, scale),
                 2 * options.growRadius(r), HINGE_SHARE);
         boolean any = false;
         for (boolean d : drop) {
             any |= d;
         }
-        if (!any) {
-            return found;
-        }
+        return any ? without(o1, o2, found, drop, options, r, tau) : found;
+    }
+
+    /** The segmentation without the flagged parts and their motions, refined again. */
+    private static Refined without(PointSet o1, PointSet o2, Refined found, boolean[] drop,
+            SegmentationOptions options, double r, double tau) {
+        GlobalRefinement.Result res = found.result;
+        int parts = res.motions.length - 1;
         // the kept parts, renumbered; the dropped ones' motions go too, so no point returns to them
         int[] renumber = new int[parts + 1];
         List<RigidTransform> kept = new ArrayList<>();
@@ -441,8 +448,12 @@ public final class FeaturePipeline {
     static final double RESIDUAL_FACTOR = 4.0;
     /** Weight of the smoothing term against one point's cost. */
     static final double SMOOTHING = 0.5;
-    /** A part must be worth this share of the smallest part's points to stay apart from its neighbour. */
-    static final double MERGE_SHARE = 0.5;
+    /**
+     * The price of a part, as a share of the fewest points a part may have:
+     * a part stays apart from its neighbour, and in the energy, only when it
+     * explains that many points more than the segmentation without it.
+     */
+    static final double MERGE_SHARE = 1.0;
 
     private static long pairKey(int a, int b) {
         return Math.min(a, b) * 100000L + Math.max(a, b);

@@ -34,13 +34,13 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 16/30, 0.873; medium 22/30, 0.917; hard 12/30, 0.862
-        RIGHT_FLOOR.put(Tier.EASY, 16);
-        RIGHT_FLOOR.put(Tier.MEDIUM, 22);
-        RIGHT_FLOOR.put(Tier.HARD, 12);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.870);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.915);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.860);
+        // measured (docs/benchmarks.md): easy 17/30, 0.876; medium 23/30, 0.922; hard 16/30, 0.865
+        RIGHT_FLOOR.put(Tier.EASY, 17);
+        RIGHT_FLOOR.put(Tier.MEDIUM, 23);
+        RIGHT_FLOOR.put(Tier.HARD, 16);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.875);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.920);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.864);
     }
 
     private static List<Score> scores;
@@ -77,8 +77,8 @@ class GeneratedBenchmarkTest {
         }
         java.util.Collections.sort(errors);
         double median = errors.get(errors.size() / 2);
-        // measured: 0.87 spacings over the cases with joints; the target is 1.5
-        assertTrue(median <= 0.90, "median joint error " + median + " spacings");
+        // measured: 0.80 spacings over the cases with joints; the target is 1.5
+        assertTrue(median <= 0.82, "median joint error " + median + " spacings");
     }
 
     @Test

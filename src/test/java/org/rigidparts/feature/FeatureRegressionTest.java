@@ -36,15 +36,15 @@ class FeatureRegressionTest {
                 Arguments.of("puppet-arms-traced", 0.92, true),
                 Arguments.of("puppet-legs-dense", 0.99, true),
                 Arguments.of("puppet-legs-traced", 0.90, false),
-                Arguments.of("puppet-near-dense", 0.91, false),
+                Arguments.of("puppet-near-dense", 0.99, true),
                 Arguments.of("puppet-near-traced", 0.53, false),
                 Arguments.of("puppet-noise-dense", 0.99, true),
                 Arguments.of("puppet-noise-traced", 0.98, true),
                 Arguments.of("puppet-rotated-dense", 0.99, true),
                 Arguments.of("puppet-rotated-traced", 0.98, true),
                 Arguments.of("puppet-strong-dense", 0.99, true),
-                Arguments.of("puppet-strong-traced", 0.95, false),
-                Arguments.of("puppet-touch-dense", 0.91, false),
+                Arguments.of("puppet-strong-traced", 0.99, true),
+                Arguments.of("puppet-touch-dense", 0.92, false),
                 Arguments.of("puppet-touch-traced", 0.77, false));
     }
 
