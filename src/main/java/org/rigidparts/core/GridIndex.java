@@ -9,9 +9,9 @@ import java.util.function.IntConsumer;
  * primitive arrays.
  *
  * <p>Hull points lie along curves, so most cells of a fine grid over a large
- * canvas are empty. When the cells asked for would outnumber four per point,
- * the occupied cells are kept in a hash table instead of an array (sparse
- * mode), and the cells keep the size asked for: a hull of 200,000 points on a
+ * canvas are empty. When the cells asked for would outnumber both four per
+ * point and 65,536, the occupied cells are kept in a hash table instead of an
+ * array (sparse mode), and the cells keep the size asked for: a hull of 200,000 points on a
  * canvas 40,000 px wide still gets cells of a few pixels. A coarse index over
  * the same points then answers the queries that would look at many cells
  * (far nearest-point queries, large radii).
@@ -33,6 +33,14 @@ public final class GridIndex {
     private final int tableMask;
     private final GridIndex coarse;
 
+    /**
+     * Cells a dense index may have whatever the point count (256 KB): a
+     * working set of 1,000 hull points on a canvas of 500 x 500 px keeps
+     * cells of 2 px in an array, where a hash table would cost a lookup per
+     * cell visited.
+     */
+    private static final int DENSE_CELLS = 1 << 16;
+
     /** Rings of fine cells a sparse index looks at itself; wider queries go to its coarse index. */
     private static final int FINE_RINGS = 12;
 
@@ -52,9 +60,10 @@ public final class GridIndex {
         }
         this.originX = b[0];
         this.originY = b[1];
-        // A dense array of at most ~4n cells keeps memory linear even for a poor cell size.
+        // A dense array of at most ~4n cells, or DENSE_CELLS for small sets, keeps memory linear
+        // even for a poor cell size.
         double area = Math.max(1.0, (b[2] - b[0] + 1) * (b[3] - b[1] + 1));
-        double minCell = Math.sqrt(area / Math.max(4.0 * n, 1.0));
+        double minCell = Math.sqrt(area / Math.max(4.0 * n, DENSE_CELLS));
         long fineX = (long) Math.floor((b[2] - b[0]) / cellSize) + 1, fineY = (long) Math.floor((b[3] - b[1]) / cellSize) + 1;
         boolean sparse = !denseOnly && cellSize < minCell && n < (1 << 24) && fineX * fineY < (1L << 39)
                 && fineX < Integer.MAX_VALUE && fineY < Integer.MAX_VALUE;
@@ -224,9 +233,49 @@ public final class GridIndex {
         // sparse: the fine cells for a query bounded to a few of them, else the coarse index;
         // both give the exact answer, the fine cells with fewer points to look at
         if (coarse == null || maxDistance <= FINE_RINGS * cellSize) {
+            if (maxDistance <= BOX_CELLS * cellSize) {
+                return box(qx, qy, exclude, maxDistance);
+            }
             return rings(qx, qy, exclude, maxDistance);
         }
         return coarse.search(qx, qy, exclude, maxDistance);
+    }
+
+    /** Bounded queries up to this many cells wide look at the cells under the query's box in one sweep. */
+    private static final int BOX_CELLS = 6;
+
+    /**
+     * The nearest point among the cells that the square of half-side
+     * {@code maxDistance} around the query touches. Every point within
+     * {@code maxDistance} lies in them, so when the answer is farther, no
+     * point is within; a short query looks at 4-16 cells instead of the
+     * rings' 9-49.
+     */
+    private int box(double qx, double qy, int exclude, double maxDistance) {
+        int x0 = Math.max(0, (int) Math.floor((qx - maxDistance - originX) / cellSize));
+        int x1 = Math.min(nx - 1, (int) Math.floor((qx + maxDistance - originX) / cellSize));
+        int y0 = Math.max(0, (int) Math.floor((qy - maxDistance - originY) / cellSize));
+        int y1 = Math.min(ny - 1, (int) Math.floor((qy + maxDistance - originY) / cellSize));
+        int best = -1;
+        double bestD2 = Double.POSITIVE_INFINITY;
+        for (int gy = y0; gy <= y1; gy++) {
+            for (int gx = x0; gx <= x1; gx++) {
+                long range = range(gx, gy);
+                for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
+                    int i = items[s];
+                    if (i == exclude) {
+                        continue;
+                    }
+                    double dx = points.x(i) - qx, dy = points.y(i) - qy;
+                    double d2 = dx * dx + dy * dy;
+                    if (d2 < bestD2 || (d2 == bestD2 && i < best)) {
+                        bestD2 = d2;
+                        best = i;
+                    }
+                }
+            }
+        }
+        return best;
     }
 
     /** The ring search, over the rings within {@code maxDistance}. */
