@@ -9,9 +9,9 @@ import java.util.function.IntConsumer;
  * primitive arrays.
  *
  * <p>Hull points lie along curves, so most cells of a fine grid over a large
- * canvas are empty. When the cells asked for would outnumber both four per
- * point and 65,536, the occupied cells are kept in a hash table instead of an
- * array (sparse mode), and the cells keep the size asked for: a hull of 200,000 points on a
+ * canvas are empty. When the cells asked for would outnumber four per point,
+ * the cells keep the size asked for, in an array up to 65,536 cells and else
+ * in a hash table of the occupied cells (sparse mode): a hull of 200,000 points on a
  * canvas 40,000 px wide still gets cells of a few pixels. A coarse index over
  * the same points then answers the queries that would look at many cells
  * (far nearest-point queries, large radii).
@@ -34,10 +34,9 @@ public final class GridIndex {
     private final GridIndex coarse;
 
     /**
-     * Cells a dense index may have whatever the point count (256 KB): a
-     * working set of 1,000 hull points on a canvas of 500 x 500 px keeps
-     * cells of 2 px in an array, where a hash table would cost a lookup per
-     * cell visited.
+     * Fine cells kept in an array rather than a hash table, at most (256 KB):
+     * a working set of 1,000 hull points on a canvas of 500 x 500 px keeps
+     * cells of 2 px without a hash lookup per cell visited.
      */
     private static final int DENSE_CELLS = 1 << 16;
 
@@ -60,17 +59,17 @@ public final class GridIndex {
         }
         this.originX = b[0];
         this.originY = b[1];
-        // A dense array of at most ~4n cells, or DENSE_CELLS for small sets, keeps memory linear
-        // even for a poor cell size.
+        // A dense array of at most ~4n cells keeps memory linear even for a poor cell size.
         double area = Math.max(1.0, (b[2] - b[0] + 1) * (b[3] - b[1] + 1));
-        double minCell = Math.sqrt(area / Math.max(4.0 * n, DENSE_CELLS));
+        double minCell = Math.sqrt(area / Math.max(4.0 * n, 1.0));
         long fineX = (long) Math.floor((b[2] - b[0]) / cellSize) + 1, fineY = (long) Math.floor((b[3] - b[1]) / cellSize) + 1;
-        boolean sparse = !denseOnly && cellSize < minCell && n < (1 << 24) && fineX * fineY < (1L << 39)
+        boolean fine = !denseOnly && cellSize < minCell && n < (1 << 24) && fineX * fineY < (1L << 39)
                 && fineX < Integer.MAX_VALUE && fineY < Integer.MAX_VALUE;
-        this.cellSize = sparse ? cellSize : Math.max(cellSize, minCell);
+        this.cellSize = fine ? cellSize : Math.max(cellSize, minCell);
         this.nx = (int) Math.floor((b[2] - b[0]) / this.cellSize) + 1;
         this.ny = (int) Math.floor((b[3] - b[1]) / this.cellSize) + 1;
-        if (!sparse) {
+        // fine cells beyond four per point go into an array while it stays small, else a hash table
+        if (!fine || (long) nx * ny <= DENSE_CELLS) {
             int cells = nx * ny;
             cellStart = new int[cells + 1];
             int[] cellOf = new int[n];
@@ -92,7 +91,7 @@ public final class GridIndex {
             tableStart = null;
             tableEnd = null;
             tableMask = 0;
-            coarse = null;
+            coarse = fine ? new GridIndex(points, minCell, true) : null;
             return;
         }
         cellStart = null;
