@@ -256,25 +256,44 @@ public final class GridIndex {
         int y0 = Math.max(0, (int) Math.floor((qy - maxDistance - originY) / cellSize));
         int y1 = Math.min(ny - 1, (int) Math.floor((qy + maxDistance - originY) / cellSize));
         int best = -1;
-        double bestD2 = Double.POSITIVE_INFINITY;
         for (int gy = y0; gy <= y1; gy++) {
             for (int gx = x0; gx <= x1; gx++) {
-                long range = range(gx, gy);
-                for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
-                    int i = items[s];
-                    if (i == exclude) {
-                        continue;
-                    }
-                    double dx = points.x(i) - qx, dy = points.y(i) - qy;
-                    double d2 = dx * dx + dy * dy;
-                    if (d2 < bestD2 || (d2 == bestD2 && i < best)) {
-                        bestD2 = d2;
-                        best = i;
-                    }
-                }
+                best = closest(gx, gy, exclude, qx, qy, best);
             }
         }
         return best;
+    }
+
+    /**
+     * The closer to (qx, qy) of {@code best} (-1 for none yet) and the points
+     * of cell (gx, gy) other than {@code exclude}; ties go to the lower index,
+     * so the answer does not depend on the order the cells are visited in.
+     */
+    private int closest(int gx, int gy, int exclude, double qx, double qy, int best) {
+        double bestD2 = Double.POSITIVE_INFINITY;
+        if (best >= 0) {
+            double dx = points.x(best) - qx, dy = points.y(best) - qy;
+            bestD2 = dx * dx + dy * dy;
+        }
+        long range = range(gx, gy);
+        for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
+            int i = items[s];
+            if (i == exclude) {
+                continue;
+            }
+            double dx = points.x(i) - qx, dy = points.y(i) - qy;
+            double d2 = dx * dx + dy * dy;
+            if (d2 < bestD2 || (d2 == bestD2 && i < best)) {
+                bestD2 = d2;
+                best = i;
+            }
+        }
+        return best;
+    }
+
+    private double d2(int i, double qx, double qy) {
+        double dx = points.x(i) - qx, dy = points.y(i) - qy;
+        return dx * dx + dy * dy;
     }
 
     /** The ring search, over the rings within {@code maxDistance}. */
@@ -290,33 +309,19 @@ public final class GridIndex {
             rEnd = (int) Math.min(rEnd, Math.floor(maxDistance / cellSize) + 1);
         }
         int best = -1;
-        double bestD2 = Double.POSITIVE_INFINITY;
         for (int r = rStart; r <= rEnd; r++) {
             int y0 = cy - r, y1 = cy + r;
             for (int gy = Math.max(0, y0); gy <= Math.min(ny - 1, y1); gy++) {
                 boolean edgeRow = gy == y0 || gy == y1;
                 int step = edgeRow ? 1 : 2 * r;
                 for (int gx = cx - r; gx <= cx + r; gx += Math.max(1, step)) {
-                    if (gx < 0 || gx >= nx) {
-                        continue;
-                    }
-                    long range = range(gx, gy);
-                    for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
-                        int i = items[s];
-                        if (i == exclude) {
-                            continue;
-                        }
-                        double dx = points.x(i) - qx, dy = points.y(i) - qy;
-                        double d2 = dx * dx + dy * dy;
-                        if (d2 < bestD2 || (d2 == bestD2 && i < best)) {
-                            bestD2 = d2;
-                            best = i;
-                        }
+                    if (gx >= 0 && gx < nx) {
+                        best = closest(gx, gy, exclude, qx, qy, best);
                     }
                 }
             }
             // Every point in ring r+1 or beyond is at least r * cellSize away.
-            if (best >= 0 && bestD2 <= (r * cellSize) * (r * cellSize)) {
+            if (best >= 0 && d2(best, qx, qy) <= (r * cellSize) * (r * cellSize)) {
                 break;
             }
         }
