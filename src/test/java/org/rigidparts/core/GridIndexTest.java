@@ -57,6 +57,38 @@ class GridIndexTest {
     }
 
     @Test
+    void everyCellStorageGivesTheSameAnswersAsBruteForce() {
+        // integer coordinates, so equal distances and the lower-index rule are put to the test
+        PointSet p = random(400, 11, 300);
+        Random q = new Random(12);
+        // cells of 1 px: a hash table (90,000 cells); 2 px: fine cells in an array; 10 px: a plain array
+        GridIndex[] indices = {new GridIndex(p, 1), new GridIndex(p, 2), new GridIndex(p, 10)};
+        for (int t = 0; t < 600; t++) {
+            double x = Math.floor(q.nextDouble() * 400 - 50), y = Math.floor(q.nextDouble() * 400 - 50);
+            double limit = t % 2 == 0 ? q.nextDouble() * 8 : q.nextDouble() * 60;
+            int nearest = 0;
+            for (int i = 1; i < p.size(); i++) {
+                if (d2(p, i, x, y) < d2(p, nearest, x, y)) {
+                    nearest = i; // strict: the lowest index among the nearest
+                }
+            }
+            int within = d2(p, nearest, x, y) <= limit * limit ? nearest : -1;
+            int count = 0;
+            for (int i = 0; i < p.size(); i++) {
+                count += d2(p, i, x, y) <= limit * limit ? 1 : 0;
+            }
+            for (GridIndex index : indices) {
+                String what = "cell " + index.cellSize() + " at (" + x + ", " + y + ") within " + limit;
+                assertEquals(nearest, index.nearest(x, y), what);
+                assertEquals(within, index.nearestWithin(x, y, limit), what);
+                int[] found = {0};
+                index.forEachWithin(x, y, limit, i -> found[0]++);
+                assertEquals(count, found[0], what);
+            }
+        }
+    }
+
+    @Test
     void aFineGridOverAWideSparseCanvasAnswersLikeBruteForce() {
         // a thin ring 20,000 px across: four cells per point would make cells of about 100 px
         PointSet ring = CurveDistanceTest.circle(10_000, 1, 0);
