@@ -71,6 +71,8 @@ public final class FeaturePipeline {
                     refined = other;
                 }
             }
+            timer.begin("Reseeding", 0.9);
+            refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, tau, timer, shared);
             // the runs from runners-up add their time to the discovery's own stages
             timer.begin("Missed parts", 0.93);
             refined = addMissedParts(o1, o2, d1, d2, refined, options, r, scale, tau);
@@ -211,23 +213,47 @@ public final class FeaturePipeline {
             }
             return out;
         }
+        // the wall time of the runs side by side; their own stage times would add up to more
+        timer.begin("Runners-up, " + threads + " threads", 0.7);
+        List<java.util.concurrent.Callable<Refined>> jobs = new ArrayList<>();
+        for (int v = 1; v <= n; v++) {
+            final int variant = v;
+            final StageTimer own = new StageTimer(timer.cancelOnly());
+            jobs.add(() -> alternative(o1, o2, d1, d2, options, r, scale, tau, own, shared, variant));
+        }
+        return sideBySide(jobs, threads).toArray(new Refined[0]);
+    }
+
+    /** The results of the jobs, run one after the other on this thread. */
+    private static List<Refined> inOrder(List<java.util.concurrent.Callable<Refined>> jobs) {
+        List<Refined> out = new ArrayList<>();
+        for (java.util.concurrent.Callable<Refined> job : jobs) {
+            try {
+                out.add(job.call());
+            } catch (RuntimeException e) {
+                throw e;
+            } catch (Exception e) {
+                throw new IllegalStateException(e);
+            }
+        }
+        return out;
+    }
+
+    /** The results of the jobs in their order, run on that many threads. */
+    private static List<Refined> sideBySide(List<java.util.concurrent.Callable<Refined>> jobs, int threads) {
         java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(threads, job -> {
-            Thread t = new Thread(job, "rigid-parts runner-up");
+            Thread t = new Thread(job, "rigid-parts search");
             t.setDaemon(true);
             return t;
         });
-        // the wall time of the runs side by side; their own stage times would add up to more
-        timer.begin("Runners-up, " + threads + " threads", 0.7);
         try {
             List<java.util.concurrent.Future<Refined>> pending = new ArrayList<>();
-            for (int v = 1; v <= n; v++) {
-                final int variant = v;
-                final StageTimer own = new StageTimer(timer.cancelOnly());
-                pending.add(pool.submit(() -> alternative(o1, o2, d1, d2, options, r, scale, tau, own, shared,
-                        variant)));
+            for (java.util.concurrent.Callable<Refined> job : jobs) {
+                pending.add(pool.submit(job));
             }
-            for (int v = 0; v < n; v++) {
-                out[v] = pending.get(v).get();
+            List<Refined> out = new ArrayList<>();
+            for (java.util.concurrent.Future<Refined> f : pending) {
+                out.add(f.get());
             }
             return out;
         } catch (java.util.concurrent.ExecutionException e) {
@@ -253,6 +279,56 @@ public final class FeaturePipeline {
         Refined other = refine(o1, o2, found, alt.labels(1), alt.labels(2), options, r, tau);
         return dropUnhinged(o1, o2, other, options, r, scale, tau);
     }
+
+    /**
+     * The discovery again from each part of the best segmentation as its
+     * first part, in place of RANSAC's: a wrong first part misleads all the
+     * joint rotations after it, while a right part found later, a limb say,
+     * leads them from a different start. A run that ends at a lower energy
+     * replaces the best, and its parts seed the next round. Only a result
+     * that explains too little to be reliable (Segmentation#RELIABLE_SHARE)
+     * is searched again: that is where the search most often went wrong, and
+     * a reliable result costs nothing more.
+     */
+    private static Refined reseeded(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
+            SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
+            IterativeSegmentation.Shared shared) {
+        Refined best = found;
+        int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
+        int threads = options.threads();
+        for (int round = 0; round < RESEED_ROUNDS && best.result.explained < Segmentation.RELIABLE_SHARE; round++) {
+            Refined start = best;
+            List<java.util.concurrent.Callable<Refined>> jobs = new ArrayList<>();
+            for (int k = 1; k <= start.result.partCount(); k++) {
+                int[] m1 = IntList.indicesOf(start.result.labels1, k), m2 = IntList.indicesOf(start.result.labels2, k);
+                if (m1.length < min1 || m2.length < min2) {
+                    continue;
+                }
+                RigidTransform motion = start.result.motions[k];
+                StageTimer own = threads > 1 ? new StageTimer(timer.cancelOnly()) : timer;
+                jobs.add(() -> {
+                    IterativeSegmentation run = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
+                            new FeatureDiagnostics(), own, 0, shared).seededWith(m1, m2, motion);
+                    List<DetectedPart> parts = run.run();
+                    return dropUnhinged(o1, o2, refine(o1, o2, parts, run.labels(1), run.labels(2), options, r, tau),
+                            options, r, scale, tau);
+                });
+            }
+            // runs that only read what the first run left: side by side they give the same result
+            for (Refined other : threads > 1 ? sideBySide(jobs, threads) : inOrder(jobs)) {
+                if (other.result.energy < best.result.energy) {
+                    best = other;
+                }
+            }
+            if (best == start) {
+                break;
+            }
+        }
+        return best;
+    }
+
+    /** Rounds of reseeding at most; each tries every part of the best segmentation so far. */
+    static final int RESEED_ROUNDS = 4;
 
     /** Rounds of missed-part proposals at most, and pieces tried per round. */
     static final int MISSED_ROUNDS = 4;

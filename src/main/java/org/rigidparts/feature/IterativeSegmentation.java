@@ -84,10 +84,23 @@ final class IterativeSegmentation {
         this.timer = timer;
     }
 
+    /** A first part given instead of RANSAC's: {members1, members2} with its motion; null for none. */
+    private int[][] seedMembers;
+    private RigidTransform seedMotion;
+
+    /** Starts the discovery from the given part instead of RANSAC's first one. */
+    IterativeSegmentation seededWith(int[] members1, int[] members2, RigidTransform motion) {
+        this.seedMembers = new int[][] {members1, members2};
+        this.seedMotion = motion;
+        return this;
+    }
+
     List<DetectedPart> run() {
         Random rng = new Random(options.seed());
         for (int restart = 0; restart <= MAX_RESTARTS; restart++) {
-            DetectedPart lrp = largestRigidPart(rng, restart == 0);
+            DetectedPart lrp = restart == 0 && seedMembers != null
+                    ? addPart(seedMembers[0], seedMembers[1], seedMotion, 0, null)
+                    : largestRigidPart(rng, restart == 0 && seedMembers == null);
             if (lrp == null) {
                 break;
             }

@@ -34,13 +34,13 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 17/30, 0.876; medium 23/30, 0.922; hard 16/30, 0.865
-        RIGHT_FLOOR.put(Tier.EASY, 17);
-        RIGHT_FLOOR.put(Tier.MEDIUM, 23);
-        RIGHT_FLOOR.put(Tier.HARD, 16);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.875);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.920);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.864);
+        // measured (docs/benchmarks.md): easy 18/30, 0.909; medium 24/30, 0.936; hard 18/30, 0.889
+        RIGHT_FLOOR.put(Tier.EASY, 18);
+        RIGHT_FLOOR.put(Tier.MEDIUM, 24);
+        RIGHT_FLOOR.put(Tier.HARD, 18);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.908);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.935);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.888);
     }
 
     private static List<Score> scores;
@@ -77,7 +77,7 @@ class GeneratedBenchmarkTest {
         }
         java.util.Collections.sort(errors);
         double median = errors.get(errors.size() / 2);
-        // measured: 0.80 spacings over the cases with joints; the target is 1.5
+        // measured: 0.80 spacings before the reseeding, less since; the target is 1.5
         assertTrue(median <= 0.82, "median joint error " + median + " spacings");
     }
 

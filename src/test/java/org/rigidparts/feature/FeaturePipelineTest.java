@@ -62,12 +62,71 @@ class FeaturePipelineTest {
     }
 
     @Test
+    void aDiscoverySeededWithTheLimbFindsTheBodyThroughTheirJoint() {
+        RenderedPose[] p = poses();
+        org.rigidparts.core.PointSet o1 = p[0].points(), o2 = p[1].points();
+        SegmentationOptions options = SegmentationOptions.defaults();
+        double r = org.rigidparts.core.Resolution.medianNearestNeighbourDistance(o1);
+        double scale = Math.max(org.rigidparts.core.PreparedPair.gyration(o1),
+                org.rigidparts.core.PreparedPair.gyration(o2));
+        org.rigidparts.core.StageTimer timer = new org.rigidparts.core.StageTimer(ProgressListener.NONE);
+        Descriptors d1 = Descriptors.compute(o1, options, r, scale, timer, 0);
+        Descriptors d2 = Descriptors.compute(o2, options, r, scale, timer, 0);
+        // the limb turns from 0 to 75 degrees about its joint, which moves from j1 to j2
+        double[] j1 = p[0].joints()[0], j2 = p[1].joints()[0];
+        double a = Math.toRadians(75), c = Math.cos(a), sn = Math.sin(a);
+        org.rigidparts.core.RigidTransform limb = new org.rigidparts.core.RigidTransform(a,
+                j2[0] - (c * j1[0] - sn * j1[1]), j2[1] - (sn * j1[0] + c * j1[1]));
+        org.rigidparts.core.IntList l1 = new org.rigidparts.core.IntList(), l2 = new org.rigidparts.core.IntList();
+        int body1 = 0;
+        for (int i = 0; i < p[0].size(); i++) {
+            if (p[0].truth(i) == 2) {
+                l1.add(i);
+            } else if (p[0].truth(i) == 1) {
+                body1++;
+            }
+        }
+        for (int j = 0; j < p[1].size(); j++) {
+            if (p[1].truth(j) == 2) {
+                l2.add(j);
+            }
+        }
+        IterativeSegmentation run = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
+                new FeatureDiagnostics(), timer).seededWith(l1.toArray(), l2.toArray(), limb);
+        java.util.List<DetectedPart> parts = run.run();
+        assertTrue(parts.size() >= 2, parts.size() + " parts");
+        assertEquals(limb, parts.get(0).motion, "the seed is the first part");
+        // the body is found by joint rotation from the limb, not by RANSAC
+        DetectedPart body = parts.get(1);
+        assertEquals(1, body.parent);
+        int right = 0;
+        for (int i : body.members1) {
+            right += p[0].truth(i) == 1 ? 1 : 0;
+        }
+        assertTrue(right >= 0.8 * body1, right + " of the body's " + body1 + " pose-1 points");
+        assertEquals(25, Math.toDegrees(body.motion.angle()), 2.0);
+    }
+
+    @Test
+    void reseedingSideBySideGivesTheSameResultAsOneThread() {
+        // a result that starts unreliable, so that the search runs again from its parts
+        Segmentation b = sameOnThreads("puppet-near-traced.tif", 2);
+        assertTrue(b.stageMillis().get("Reseeding") > 0, b.stageMillis().toString());
+    }
+
+    @Test
     void runnersUpSideBySideGiveTheSameResultAsOneThread() {
+        Segmentation b = sameOnThreads("puppet-rotated-traced.tif", 3);
+        assertTrue(b.stageMillis().containsKey("Runners-up, 3 threads"), b.stageMillis().toString());
+    }
+
+    /** Runs a test-data case on one thread and on {@code threads}, checks both agree, returns the latter. */
+    private static Segmentation sameOnThreads(String file, int threads) {
         org.rigidparts.imagej.CaseFiles c = org.rigidparts.imagej.CaseFiles.read(
-                new java.io.File(org.rigidparts.TestFiles.testData(), "puppet-rotated-traced.tif"));
-        SegmentationOptions one = SegmentationOptions.defaults(), three = one.toBuilder().threads(3).build();
+                new java.io.File(org.rigidparts.TestFiles.testData(), file));
+        SegmentationOptions one = SegmentationOptions.defaults(), more = one.toBuilder().threads(threads).build();
         Segmentation a = FeaturePipeline.run(c.points(1), c.points(2), one, ProgressListener.NONE);
-        Segmentation b = FeaturePipeline.run(c.points(1), c.points(2), three, ProgressListener.NONE);
+        Segmentation b = FeaturePipeline.run(c.points(1), c.points(2), more, ProgressListener.NONE);
         assertArrayEquals(a.labels(1), b.labels(1));
         assertArrayEquals(a.labels(2), b.labels(2));
         assertEquals(a.parts().size(), b.parts().size());
@@ -75,7 +134,7 @@ class FeaturePipelineTest {
             assertEquals(a.parts().get(k).transform().angle(), b.parts().get(k).transform().angle(), 0);
         }
         assertEquals(a.joints().size(), b.joints().size());
-        assertTrue(b.stageMillis().containsKey("Runners-up, 3 threads"), b.stageMillis().toString());
+        return b;
     }
 
     @Test

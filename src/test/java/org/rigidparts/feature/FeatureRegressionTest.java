@@ -37,7 +37,7 @@ class FeatureRegressionTest {
                 Arguments.of("puppet-legs-dense", 0.99, true),
                 Arguments.of("puppet-legs-traced", 0.90, false),
                 Arguments.of("puppet-near-dense", 0.99, true),
-                Arguments.of("puppet-near-traced", 0.53, false),
+                Arguments.of("puppet-near-traced", 0.79, false),
                 Arguments.of("puppet-noise-dense", 0.99, true),
                 Arguments.of("puppet-noise-traced", 0.98, true),
                 Arguments.of("puppet-rotated-dense", 0.99, true),
