@@ -73,13 +73,7 @@ public final class FeaturePipeline {
             }
             timer.begin("Reseeding", 0.9);
             refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, tau, timer, shared);
-            // the runs from runners-up add their time to the discovery's own stages
-            timer.begin("Missed parts", 0.93);
-            refined = addMissedParts(o1, o2, d1, d2, refined, options, r, scale, tau);
-            refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
-            timer.begin("Pruning parts", 0.94);
-            refined = PartPruning.pruned(refined, f -> f.result.labels1, f -> f.result.partCount(),
-                    f -> f.result.energy, (f, drop) -> without(o1, o2, f, drop, options, r, tau));
+            refined = finish(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
             timer.begin("Refining motions", 0.95);
         }
         // the polish labels the points of a finer set, every point up to POLISH_FACTOR working sets
@@ -327,6 +321,19 @@ public final class FeaturePipeline {
         return best;
     }
 
+    /** The last stages: parts the discovery missed, limbs hidden in a part, and parts that do not pay. */
+    private static Refined finish(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
+            SegmentationOptions options, double r, double scale, double tau, StageTimer timer) {
+        timer.begin("Missed parts", 0.93);
+        Refined refined = addMissedParts(o1, o2, d1, d2, found, options, r, scale, tau);
+        refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
+        timer.begin("Limb splits", 0.935);
+        refined = splitLimbs(o1, o2, refined, options, r, tau);
+        timer.begin("Pruning parts", 0.94);
+        return PartPruning.pruned(refined, f -> f.result.labels1, f -> f.result.partCount(),
+                f -> f.result.energy, (f, drop) -> without(o1, o2, f, drop, options, r, tau));
+    }
+
     /** Rounds of reseeding at most; each tries every part of the best segmentation so far. */
     static final int RESEED_ROUNDS = 4;
 
@@ -384,6 +391,54 @@ public final class FeaturePipeline {
             if (!better) {
                 break;
             }
+        }
+        return best;
+    }
+
+    /** Rounds of limb splits at most, and proposals tried per round. */
+    static final int LIMB_ROUNDS = 4;
+    static final int LIMB_PROPOSALS = 3;
+
+    /**
+     * Proposals of limbs hidden inside a part (see LimbSplits), best first;
+     * one stays when the refined segmentation with it ends at a lower energy,
+     * linked by a joint at its pivot to the part it came out of.
+     */
+    private static Refined splitLimbs(PointSet o1, PointSet o2, Refined found, SegmentationOptions options,
+            double r, double tau) {
+        LimbSplits splits = new LimbSplits(o1, o2, tau, CURVE_REACH * r, options.minPartPoints(o1.size()),
+                options.minPartPoints(o2.size()));
+        Refined best = found;
+        for (int round = 0; round < LIMB_ROUNDS; round++) {
+            List<LimbSplits.Proposal> props = splits.propose(best.result.labels1, best.result.labels2,
+                    best.result.motions);
+            Refined better = null;
+            for (int p = 0; p < Math.min(LIMB_PROPOSALS, props.size()) && better == null; p++) {
+                LimbSplits.Proposal prop = props.get(p);
+                int added = best.result.motions.length;
+                int[] l1 = best.result.labels1.clone(), l2 = best.result.labels2.clone();
+                for (int i : prop.members1) {
+                    l1[i] = added;
+                }
+                for (int j : prop.members2) {
+                    l2[j] = added;
+                }
+                RigidTransform[] m = java.util.Arrays.copyOf(best.result.motions, added + 1);
+                m[added] = prop.motion;
+                List<int[]> links = new ArrayList<>(best.links);
+                List<double[]> at = best.jointPositions();
+                links.add(new int[] {prop.parent, added});
+                at.add(new double[] {prop.pivotX, prop.pivotY, prop.motion.applyX(prop.pivotX, prop.pivotY),
+                        prop.motion.applyY(prop.pivotX, prop.pivotY)});
+                Refined candidate = refine(o1, o2, m, links, at, l1, l2, options, r, tau);
+                if (candidate.result.energy < best.result.energy) {
+                    better = candidate;
+                }
+            }
+            if (better == null) {
+                break;
+            }
+            best = better;
         }
         return best;
     }

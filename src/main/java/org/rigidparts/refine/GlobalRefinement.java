@@ -83,8 +83,9 @@ public final class GlobalRefinement {
         /** For each label given to {@link #refine}, the label it ended in, 0 when dissolved. */
         public final int[] mapping;
         /**
-         * What the segmentation costs: every point's cost under its own part
-         * plus the merge cost for every part. Lower is better; it compares
+         * What the segmentation costs: every point's cost under its own part,
+         * the share BOUNDARY_WEIGHT of the smoothing term, and the merge cost
+         * for every part. Lower is better; it compares
          * segmentations of the same pair.
          */
         public final double energy;
@@ -597,6 +598,7 @@ public final class GlobalRefinement {
                 explained += c < 1 ? 1 : 0;
                 total++;
             }
+            energy += BOUNDARY_WEIGHT * smoothing * boundary(pose, labels[pose]);
         }
         double[] residuals = new double[count + 1];
         for (int k = 1; k <= parts; k++) {
@@ -613,6 +615,32 @@ public final class GlobalRefinement {
                 finalMapping, energy + mergeCost * count);
     }
 
+
+    /**
+     * Share of the smoothing term that the energy counts: a segmentation that
+     * cuts the hull into more pieces than another pays for the extra cuts.
+     * The labelling itself weighs them fully; in the energy, half as much
+     * paid best on the benchmark (docs/benchmarks.md), and weights from 0.1 to
+     * 0.6 gave the same count of right pairs.
+     */
+    static final double BOUNDARY_WEIGHT = 0.5;
+
+    /** The smoothing term of a labelling: for each point, the share of its neighbours with another label. */
+    private double boundary(int pose, int[] labels) {
+        int[][] nb = neighbours[pose];
+        double sum = 0;
+        for (int i = 0; i < labels.length; i++) {
+            if (nb[i].length == 0) {
+                continue;
+            }
+            int other = 0;
+            for (int j : nb[i]) {
+                other += labels[j] != labels[i] ? 1 : 0;
+            }
+            sum += other / (double) nb[i].length;
+        }
+        return sum;
+    }
 
     /** Up to {@link #MAX_NEIGHBOURS} nearest points within {@code radius} of each point, as arrays. */
     private static int[][] neighbourLists(PointSet p, double radius) {

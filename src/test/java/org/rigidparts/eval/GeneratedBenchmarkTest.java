@@ -34,13 +34,13 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 18/30, 0.909; medium 24/30, 0.936; hard 18/30, 0.889
-        RIGHT_FLOOR.put(Tier.EASY, 18);
+        // measured (docs/benchmarks.md): easy 19/30, 0.914; medium 24/30, 0.939; hard 20/30, 0.902
+        RIGHT_FLOOR.put(Tier.EASY, 19);
         RIGHT_FLOOR.put(Tier.MEDIUM, 24);
-        RIGHT_FLOOR.put(Tier.HARD, 18);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.908);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.935);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.888);
+        RIGHT_FLOOR.put(Tier.HARD, 20);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.913);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.938);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.901);
     }
 
     private static List<Score> scores;

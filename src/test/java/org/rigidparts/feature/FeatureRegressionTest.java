@@ -45,7 +45,7 @@ class FeatureRegressionTest {
                 Arguments.of("puppet-strong-dense", 0.99, true),
                 Arguments.of("puppet-strong-traced", 0.99, true),
                 Arguments.of("puppet-touch-dense", 0.92, false),
-                Arguments.of("puppet-touch-traced", 0.77, false));
+                Arguments.of("puppet-touch-traced", 0.82, false));
     }
 
     @ParameterizedTest(name = "{0}")

@@ -103,6 +103,66 @@ class SearchPartsTest {
     }
 
     @Test
+    void aLimbThatTurnedLittleIsSplitOffThePartItWasLeftIn() {
+        // a thick bar (x 0..200) with a thinner limb on its right end (x 200..300); in pose 2 the
+        // limb turned by 12 degrees about (200, 20) and everything moved by g. The segmentation
+        // gave all points to one part with g's motion.
+        IntList xs = new IntList(), ys = new IntList();
+        for (int x = 0; x <= 200; x += 2) {
+            xs.add(x);
+            ys.add(0);
+            xs.add(x);
+            ys.add(40);
+        }
+        for (int y = 2; y < 40; y += 2) {
+            xs.add(0);
+            ys.add(y);
+        }
+        int body = xs.size();
+        for (int x = 202; x <= 300; x += 2) {
+            xs.add(x);
+            ys.add(10);
+            xs.add(x);
+            ys.add(30);
+        }
+        for (int y = 12; y < 30; y += 2) {
+            xs.add(300);
+            ys.add(y);
+        }
+        double[] x = new double[xs.size()], y = new double[xs.size()];
+        for (int i = 0; i < x.length; i++) {
+            x[i] = xs.get(i);
+            y[i] = ys.get(i);
+        }
+        PointSet p1 = new PointSet(x, y);
+        RigidTransform g = new RigidTransform(0.5, 400, -50);
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(12), 200, 20);
+        double[] x2 = new double[x.length], y2 = new double[x.length];
+        for (int i = 0; i < x.length; i++) {
+            RigidTransform m = i < body ? g : g.after(turn);
+            x2[i] = m.applyX(x[i], y[i]);
+            y2[i] = m.applyY(x[i], y[i]);
+        }
+        PointSet p2 = new PointSet(x2, y2);
+        int[] labels1 = new int[x.length], labels2 = new int[x.length];
+        java.util.Arrays.fill(labels1, 1);
+        java.util.Arrays.fill(labels2, 1);
+        List<LimbSplits.Proposal> props = new LimbSplits(p1, p2, 2, 6, 10, 10)
+                .propose(labels1, labels2, new RigidTransform[] {null, g});
+        assertEquals(1, props.size());
+        LimbSplits.Proposal prop = props.get(0);
+        assertEquals(1, prop.parent);
+        assertEquals(Math.toDegrees(0.5) + 12, prop.motion.angleDegrees(), 1.0);
+        // the pivot itself is loose along the limb: its straight sides hide a slide along them
+        int limb = 0;
+        for (int i : prop.members1) {
+            assertTrue(i >= body || Math.hypot(x[i] - 200, y[i] - 20) < 15, "body point " + i + " far from the joint");
+            limb += i >= body ? 1 : 0;
+        }
+        assertTrue(limb >= 0.8 * (x.length - body), limb + " limb points of " + (x.length - body));
+    }
+
+    @Test
     void aSmallPartWithoutAJointIsUnhingedAndAJointedOneIsNot() {
         // a chain: a long bar (part 1) and a short bar (part 2) turning about their shared end,
         // plus a small piece (part 3) touching the long bar whose motion has its pivot far away
