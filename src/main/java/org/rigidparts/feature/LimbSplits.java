@@ -27,6 +27,13 @@ final class LimbSplits {
     static final int ANGLE_STEP = 5;
     static final int MAX_ANGLE = 120;
 
+    /**
+     * Least gain of a proposal, in pose-1 points per point of the smallest
+     * part: the energy counts both poses, which gain alike, so half a part's
+     * worth here is about the price of the new part.
+     */
+    static final double MIN_GAIN = 0.5;
+
     private final PointSet o1;
     private final PointSet o2;
     private final double tau;
@@ -87,20 +94,39 @@ final class LimbSplits {
         CurveDistance target = new CurveDistance(o2.subset(m2), reach);
         int[] scored = evenly(m1, MAX_SCORED), pivots = evenly(m1, MAX_PIVOTS);
         double[] own = new double[scored.length];
+        double most = 0;
         for (int s = 0; s < scored.length; s++) {
             own[s] = cost(target, motion, scored[s]);
+            most += own[s];
+        }
+        // no second motion can save more than the part's own cost: a part explained well is left alone
+        if (most * m1.length / scored.length < MIN_GAIN * minPart1) {
+            return null;
+        }
+        // only points the part's motion leaves a residual can gain
+        IntList costly = new IntList();
+        for (int s = 0; s < scored.length; s++) {
+            if (own[s] > 0) {
+                costly.add(s);
+            }
+        }
+        int[] gaining = new int[costly.size()];
+        double[] ownCost = new double[costly.size()];
+        for (int c = 0; c < gaining.length; c++) {
+            gaining[c] = scored[costly.get(c)];
+            ownCost[c] = own[costly.get(c)];
         }
         // every pivot with the coarse turns, then every pivot again with degree steps about the best turn
         double[] best = {0, 0, 0, 0}; // gain, x, y, turn in degrees
         for (int deg = -MAX_ANGLE; deg <= MAX_ANGLE; deg += ANGLE_STEP) {
             if (Math.abs(deg) >= 2 * ANGLE_STEP) { // not the part's own motion, give or take its noise
-                tryTurns(pivots, scored, own, target, motion, deg, best);
+                tryTurns(pivots, gaining, ownCost, target, motion, deg, best);
             }
         }
         double coarse = best[3];
         for (int deg = 1 - ANGLE_STEP; deg < ANGLE_STEP; deg++) {
             if (deg != 0) {
-                tryTurns(pivots, scored, own, target, motion, coarse + deg, best);
+                tryTurns(pivots, gaining, ownCost, target, motion, coarse + deg, best);
             }
         }
         // a joint's pivot lies inside the hull, up to a joint's radius from the nearest hull point
@@ -110,7 +136,7 @@ final class LimbSplits {
                 for (int ix = -1; ix <= 1; ix++) {
                     for (int da = -1; da <= 1; da++) {
                         if (ix != 0 || iy != 0 || da != 0) {
-                            tryTurn(cx + ix * step, cy + iy * step, scored, own, target, motion, ca + da * step / reach,
+                            tryTurn(cx + ix * step, cy + iy * step, gaining, ownCost, target, motion, ca + da * step / reach,
                                     best);
                         }
                     }
@@ -121,7 +147,7 @@ final class LimbSplits {
         double bestAngle = motion.angle() + Math.toRadians(best[3]);
         // in units of whole points of the part, not of the scored sample
         double gain = bestGain * m1.length / scored.length;
-        if (gain < 0.5 * minPart1) { // both poses gain alike, and the energy counts both
+        if (gain < MIN_GAIN * minPart1) {
             return null;
         }
         RigidTransform t = LinkedPartSearch.about(bestX, bestY, motion, bestAngle);
@@ -159,9 +185,7 @@ final class LimbSplits {
         RigidTransform t = LinkedPartSearch.about(px, py, motion, motion.angle() + Math.toRadians(deg));
         double gain = 0;
         for (int s = 0; s < scored.length; s++) {
-            if (own[s] > 0) {
-                gain += Math.max(0, own[s] - cost(target, t, scored[s]));
-            }
+            gain += Math.max(0, own[s] - cost(target, t, scored[s]));
         }
         if (gain > best[0]) {
             best[0] = gain;
