@@ -365,24 +365,8 @@ public final class FeaturePipeline {
                 if (prop == null) {
                     continue;
                 }
-                int added = best.result.motions.length;
-                int[] l1 = best.result.labels1.clone(), l2 = best.result.labels2.clone();
-                for (int i : prop.members1) {
-                    l1[i] = added;
-                }
-                for (int j : prop.members2) {
-                    l2[j] = added;
-                }
-                RigidTransform[] m = java.util.Arrays.copyOf(best.result.motions, added + 1);
-                m[added] = prop.motion;
-                List<int[]> links = new ArrayList<>(best.links);
-                List<double[]> at = best.jointPositions();
-                double[] contact = contactWithNeighbour(o1, l1, prop.members1, added, 2 * grow);
-                if (contact != null) {
-                    links.add(new int[] {(int) contact[2], added});
-                    at.add(new double[] {contact[0], contact[1], contact[0], contact[1]});
-                }
-                Refined candidate = refine(o1, o2, m, links, at, l1, l2, options, r, tau);
+                Refined candidate = withPart(o1, o2, best, prop.members1, prop.members2, prop.motion, 0, null,
+                        options, r, tau);
                 if (candidate.result.energy < best.result.energy) {
                     best = candidate;
                     better = true;
@@ -393,6 +377,39 @@ public final class FeaturePipeline {
             }
         }
         return best;
+    }
+
+    /**
+     * The segmentation with one part more, its points given in both poses,
+     * refined. The new part is linked by a joint to {@code parent} at
+     * {@code joint} ({x1, y1, x2, y2}); with parent 0, to the part it
+     * touches most, at their contact.
+     */
+    private static Refined withPart(PointSet o1, PointSet o2, Refined found, int[] members1, int[] members2,
+            RigidTransform motion, int parent, double[] joint, SegmentationOptions options, double r, double tau) {
+        int added = found.result.motions.length;
+        int[] l1 = found.result.labels1.clone(), l2 = found.result.labels2.clone();
+        for (int i : members1) {
+            l1[i] = added;
+        }
+        for (int j : members2) {
+            l2[j] = added;
+        }
+        RigidTransform[] m = java.util.Arrays.copyOf(found.result.motions, added + 1);
+        m[added] = motion;
+        List<int[]> links = new ArrayList<>(found.links);
+        List<double[]> at = found.jointPositions();
+        if (parent > 0) {
+            links.add(new int[] {parent, added});
+            at.add(joint);
+        } else {
+            double[] contact = contactWithNeighbour(o1, l1, members1, added, 2 * options.growRadius(r));
+            if (contact != null) {
+                links.add(new int[] {(int) contact[2], added});
+                at.add(new double[] {contact[0], contact[1], contact[0], contact[1]});
+            }
+        }
+        return refine(o1, o2, m, links, at, l1, l2, options, r, tau);
     }
 
     /** Rounds of limb splits at most, and proposals tried per round. */
@@ -415,22 +432,9 @@ public final class FeaturePipeline {
             Refined better = null;
             for (int p = 0; p < Math.min(LIMB_PROPOSALS, props.size()) && better == null; p++) {
                 LimbSplits.Proposal prop = props.get(p);
-                int added = best.result.motions.length;
-                int[] l1 = best.result.labels1.clone(), l2 = best.result.labels2.clone();
-                for (int i : prop.members1) {
-                    l1[i] = added;
-                }
-                for (int j : prop.members2) {
-                    l2[j] = added;
-                }
-                RigidTransform[] m = java.util.Arrays.copyOf(best.result.motions, added + 1);
-                m[added] = prop.motion;
-                List<int[]> links = new ArrayList<>(best.links);
-                List<double[]> at = best.jointPositions();
-                links.add(new int[] {prop.parent, added});
-                at.add(new double[] {prop.pivotX, prop.pivotY, prop.motion.applyX(prop.pivotX, prop.pivotY),
-                        prop.motion.applyY(prop.pivotX, prop.pivotY)});
-                Refined candidate = refine(o1, o2, m, links, at, l1, l2, options, r, tau);
+                Refined candidate = withPart(o1, o2, best, prop.members1, prop.members2, prop.motion, prop.parent,
+                        new double[] {prop.pivotX, prop.pivotY, prop.motion.applyX(prop.pivotX, prop.pivotY),
+                                prop.motion.applyY(prop.pivotX, prop.pivotY)}, options, r, tau);
                 if (candidate.result.energy < best.result.energy) {
                     better = candidate;
                 }
