@@ -29,6 +29,22 @@ public final class PointSet {
         this.y = y;
     }
 
+    /** The last silhouette asked for, kept: the refinement asks for the same one many times. */
+    private volatile Silhouette silhouette;
+
+    /**
+     * The region this hull encloses with discs of the given radius (see
+     * Silhouette), made once per radius asked for last.
+     */
+    public Silhouette silhouette(double radius) {
+        Silhouette s = silhouette;
+        if (s == null || s.radius() != radius) {
+            s = new Silhouette(this, radius);
+            silhouette = s;
+        }
+        return s;
+    }
+
     public int size() {
         return x.length;
     }

@@ -8,6 +8,7 @@ import org.rigidparts.core.Neighbourhoods;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.Procrustes;
 import org.rigidparts.core.RigidTransform;
+import org.rigidparts.core.Silhouette;
 
 /**
  * Refines a segmentation as a whole once its parts have been found: every
@@ -37,8 +38,21 @@ public final class GlobalRefinement {
     /** Neighbours a point's smoothing term looks at, at most. */
     static final int MAX_NEIGHBOURS = 8;
 
+    /**
+     * What the energy charges for a point that no curve explains but that
+     * its own part's motion carries inside the other pose's silhouette:
+     * there it is most likely hidden, where contact fused the hull with
+     * another part's, rather than wrong. The labelling still charges it a
+     * whole point. On the benchmark (docs/benchmarks.md) charges from 0.6 to
+     * 0.9 put the same number of pairs right; 0.9 is the one that lost none
+     * that were right without it.
+     */
+    static final double HIDDEN = 0.9;
+
     private final PointSet[] poses;
     private final CurveDistance[] curves;
+    private final Silhouette[] silhouettes;
+
     private final int[][][] neighbours;
     private final double tau;
     private final double smoothing;
@@ -64,6 +78,8 @@ public final class GlobalRefinement {
         this.poses = new PointSet[] {pose1, pose2};
         this.reach = reach;
         this.curves = new CurveDistance[] {new CurveDistance(pose1, reach), new CurveDistance(pose2, reach)};
+        // discs of half the reach close every gap a curve segment bridges
+        this.silhouettes = new Silhouette[] {pose1.silhouette(reach / 2), pose2.silhouette(reach / 2)};
         this.neighbours = new int[][][] {neighbourLists(pose1, neighbourRadius), neighbourLists(pose2, neighbourRadius)};
         this.tau = tau;
         this.smoothing = smoothing;
@@ -84,8 +100,9 @@ public final class GlobalRefinement {
         public final int[] mapping;
         /**
          * What the segmentation costs: every point's cost under its own part,
-         * the share BOUNDARY_WEIGHT of the smoothing term, and the merge cost
-         * for every part. Lower is better; it compares
+         * (HIDDEN for a point its motion carries inside the other pose's
+         * silhouette), the share BOUNDARY_WEIGHT of the smoothing term, and
+         * the merge cost for every part. Lower is better; it compares
          * segmentations of the same pair.
          */
         public final double energy;
@@ -593,7 +610,13 @@ public final class GlobalRefinement {
                 out[pose][i] = id;
                 double c = cost[pose][i * stride + k];
                 sum[id] += c * tau * tau;
-                energy += c;
+                if (c >= 1) {
+                    RigidTransform m = pose == 0 ? t[k] : t[k].inverse();
+                    double x = poses[pose].x(i), y = poses[pose].y(i);
+                    energy += silhouettes[1 - pose].encloses(m.applyX(x, y), m.applyY(x, y)) ? HIDDEN : 1;
+                } else {
+                    energy += c;
+                }
                 points[id]++;
                 explained += c < 1 ? 1 : 0;
                 total++;

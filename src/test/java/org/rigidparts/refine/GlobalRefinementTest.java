@@ -114,4 +114,37 @@ class GlobalRefinementTest {
                 new RigidTransform[] {null, RigidTransform.IDENTITY, turn});
         assertEquals(2, r.partCount());
     }
+
+    /** A dense circle of radius 50 about (100, 100), plus in pose 1 a stretch of 30 points at (sx, y). */
+    private static PointSet[] circleWithStretch(double sx) {
+        int n = 314, extra = 30;
+        double[] x1 = new double[n + extra], y1 = new double[n + extra];
+        for (int i = 0; i < n; i++) {
+            double a = 2 * Math.PI * i / n;
+            x1[i] = 100 + 50 * Math.cos(a);
+            y1[i] = 100 + 50 * Math.sin(a);
+        }
+        for (int k = 0; k < extra; k++) {
+            x1[n + k] = sx + k;
+            y1[n + k] = 100;
+        }
+        return new PointSet[] {new PointSet(x1, y1),
+                new PointSet(java.util.Arrays.copyOf(x1, n), java.util.Arrays.copyOf(y1, n))};
+    }
+
+    @Test
+    void pointsCarriedInsideTheOtherPoseAreChargedLessThanPointsCarriedOutside() {
+        // the stretch has no counterpart in pose 2: inside the circle it may be hidden, outside it is wrong
+        double[] energy = new double[2];
+        for (int v = 0; v < 2; v++) {
+            PointSet[] p = circleWithStretch(v == 0 ? 85 : 300);
+            int[] l1 = new int[p[0].size()], l2 = new int[p[1].size()];
+            java.util.Arrays.fill(l1, 1);
+            java.util.Arrays.fill(l2, 1);
+            GlobalRefinement.Result r = refinement(p).refine(l1, l2, new RigidTransform[] {null, RigidTransform.IDENTITY});
+            assertEquals(1, r.partCount());
+            energy[v] = r.energy;
+        }
+        assertEquals(30 * (1 - GlobalRefinement.HIDDEN), energy[1] - energy[0], 1e-6);
+    }
 }
