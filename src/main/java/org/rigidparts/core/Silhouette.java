@@ -118,4 +118,21 @@ public final class Silhouette {
         int gx = (int) Math.floor((x - x0) / cell), gy = (int) Math.floor((y - y0) / cell);
         return gx >= 0 && gy >= 0 && gx < nx && gy < ny && kind[gy * nx + gx] == 2;
     }
+
+    /**
+     * How far a ray from (x, y) along the unit direction (dx, dy) runs before
+     * it reaches the background outside the hull: through the hull's discs
+     * and what they enclose. NaN when it has not reached it after
+     * {@code maxLength}.
+     */
+    public double toBackground(double x, double y, double dx, double dy, double maxLength) {
+        double step = cell / 2;
+        for (double t = step; t <= maxLength; t += step) {
+            int gx = (int) Math.floor((x + t * dx - x0) / cell), gy = (int) Math.floor((y + t * dy - y0) / cell);
+            if (gx < 0 || gy < 0 || gx >= nx || gy >= ny || kind[gy * nx + gx] == 0) {
+                return t;
+            }
+        }
+        return Double.NaN;
+    }
 }

@@ -5,6 +5,7 @@ import org.rigidparts.core.CurveDistance;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.IntList;
 import org.rigidparts.core.Neighbourhoods;
+import org.rigidparts.core.OppositePoints;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.Procrustes;
 import org.rigidparts.core.RigidTransform;
@@ -54,6 +55,10 @@ public final class GlobalRefinement {
     private final Silhouette[] silhouettes;
 
     private final int[][][] neighbours;
+    /** Per pose, each point's opposite hull point across the inside (OppositePoints), or -1. */
+    private final int[][] opposite;
+    /** Typical thickness of the object's limbs: the median length of the opposite points' chords, px, or 0. */
+    private final double thickness;
     private final double tau;
     private final double smoothing;
     private final double mergeCost;
@@ -81,6 +86,13 @@ public final class GlobalRefinement {
         // discs of half the reach close every gap a curve segment bridges
         this.silhouettes = new Silhouette[] {pose1.silhouette(reach / 2), pose2.silhouette(reach / 2)};
         this.neighbours = new int[][][] {neighbourLists(pose1, neighbourRadius), neighbourLists(pose2, neighbourRadius)};
+        this.opposite = new int[2][];
+        for (int pose = 0; pose < 2; pose++) {
+            opposite[pose] = linkRadius > 0 && OPPOSITE_WEIGHT > 0
+                    ? OppositePoints.find(poses[pose], silhouettes[pose], 1.5 * reach, linkRadius)
+                    : null;
+        }
+        this.thickness = medianChord();
         this.tau = tau;
         this.smoothing = smoothing;
         this.mergeCost = mergeCost;
@@ -304,6 +316,7 @@ public final class GlobalRefinement {
             }
         }
         int[][] nb = neighbours[pose];
+        int[] opp = opposite[pose];
         double[] votes = new double[stride];
         for (int sweep = 0; sweep < MAX_SWEEPS; sweep++) {
             int moves = 0;
@@ -312,14 +325,19 @@ public final class GlobalRefinement {
                 for (int j : nb[i]) {
                     votes[labels[j]]++;
                 }
-                double share = nb[i].length == 0 ? 0 : smoothing / nb[i].length;
+                double weight = nb[i].length;
+                if (opp != null && opp[i] >= 0) {
+                    votes[labels[opp[i]]] += OPPOSITE_WEIGHT;
+                    weight += OPPOSITE_WEIGHT;
+                }
+                double share = weight == 0 ? 0 : smoothing / weight;
                 int best = labels[i];
-                double bestCost = cost[i * stride + best] + share * (nb[i].length - votes[best]);
+                double bestCost = cost[i * stride + best] + share * (weight - votes[best]);
                 for (int k = 1; k <= parts; k++) {
                     if (!alive[k] || k == best) {
                         continue;
                     }
-                    double c = cost[i * stride + k] + share * (nb[i].length - votes[k]);
+                    double c = cost[i * stride + k] + share * (weight - votes[k]);
                     if (c < bestCost - 1e-12) {
                         bestCost = c;
                         best = k;
@@ -634,6 +652,7 @@ public final class GlobalRefinement {
         for (int k = 1; k <= parts; k++) {
             finalMapping[k] = mapping[k] > 0 ? newId[mapping[k]] : 0;
         }
+        energy += JOINT_PENALTY * mergeCost * unlinkedSets(labels, t, alive, parts);
         return new Result(out[0], out[1], motions, residuals, total == 0 ? 0 : explained / (double) total,
                 finalMapping, energy + mergeCost * count);
     }
@@ -647,6 +666,132 @@ public final class GlobalRefinement {
      * 0.6 gave the same count of right pairs.
      */
     static final double BOUNDARY_WEIGHT = 0.5;
+
+    /**
+     * How many hull neighbours a point's opposite point (OppositePoints, the
+     * other side of a limb) counts as when the point is labelled, so that the
+     * two sides of a limb take the same part. On the benchmark
+     * (docs/benchmarks.md) weights 2, 3 and 4 put 65, 66 and 62 pairs right,
+     * against 64 without, and 15, 18 and 16 of the 20 test-data pairs,
+     * against 16. Counted in the energy too, it paid less (65 at 3).
+     */
+    static final double OPPOSITE_WEIGHT = 3;
+
+    /**
+     * What the energy charges, in parts' prices, for each set of parts that
+     * no joint links to the rest. On the benchmark (docs/benchmarks.md) 1 and
+     * 2 put 65 pairs right, against 66 without but with a higher mean
+     * accuracy; 1 put 19 of the 20 test-data pairs right, against 18.
+     */
+    static final double JOINT_PENALTY = 1;
+    /** Below this disagreement at their contact, in taus, two touching parts' motions always count as linked. */
+    static final double JOINT_AGREEMENT = 2;
+
+    /**
+     * How many sets of parts, beyond one, no joint links to each other. Two
+     * parts that touch along the hull in either pose count as linked when
+     * their motions could share a joint there: some point of their contact
+     * lies within a limb's thickness of the point the two motions move alike
+     * (or the motions agree there within JOINT_AGREEMENT taus). Touching
+     * limbs need no joint between them; but every part of an articulated
+     * object is linked to the rest, and a limb matched to its mirror-image
+     * twin (a left arm to the right one) moves its contact with the body to
+     * the far side of the body. Refined from the ground truth, 88 of the 90
+     * benchmark pairs come out as one set.
+     */
+    private int unlinkedSets(int[][] labels, RigidTransform[] t, boolean[] alive, int parts) {
+        if (thickness <= 0) {
+            // no chord across the inside: no measure of how far a contact may lie from its joint
+            return 0;
+        }
+        int stride = parts + 1;
+        double[] least = new double[stride * stride];
+        Arrays.fill(least, Double.NaN);
+        for (int pose = 0; pose < 2; pose++) {
+            int[][] nb = neighbours[pose];
+            PointSet p = poses[pose];
+            for (int i = 0; i < labels[pose].length; i++) {
+                int a = labels[pose][i];
+                for (int j : nb[i]) {
+                    int b = labels[pose][j];
+                    if (a == b || a <= 0 || b <= 0 || !alive[a] || !alive[b]) {
+                        continue;
+                    }
+                    double x = p.x(i), y = p.y(i), d;
+                    if (pose == 0) {
+                        d = Math.hypot(t[a].applyX(x, y) - t[b].applyX(x, y), t[a].applyY(x, y) - t[b].applyY(x, y));
+                    } else {
+                        RigidTransform ia = t[a].inverse(), ib = t[b].inverse();
+                        d = Math.hypot(ia.applyX(x, y) - ib.applyX(x, y), ia.applyY(x, y) - ib.applyY(x, y));
+                    }
+                    int lo = Math.min(a, b), hi = Math.max(a, b);
+                    double old = least[lo * stride + hi];
+                    if (Double.isNaN(old) || d < old) {
+                        least[lo * stride + hi] = d;
+                    }
+                }
+            }
+        }
+        // the parts that joints link, as sets (union-find over the parts)
+        int[] root = new int[stride];
+        for (int k = 0; k < stride; k++) {
+            root[k] = k;
+        }
+        for (int a = 1; a <= parts; a++) {
+            for (int b = a + 1; b <= parts; b++) {
+                double d = least[a * stride + b];
+                if (Double.isNaN(d)) {
+                    continue;
+                }
+                double turn = Math.abs(t[b].inverse().after(t[a]).angle());
+                // a point at distance e from the joint moves by 2 e sin(turn / 2) between the two motions
+                double allowed = Math.max(JOINT_AGREEMENT * tau, 2 * Math.sin(turn / 2) * thickness);
+                if (d <= allowed) {
+                    root[find(root, a)] = find(root, b);
+                }
+            }
+        }
+        int sets = 0;
+        for (int k = 1; k <= parts; k++) {
+            sets += alive[k] && find(root, k) == k ? 1 : 0;
+        }
+        return Math.max(0, sets - 1);
+    }
+
+    private static int find(int[] root, int k) {
+        while (root[k] != k) {
+            root[k] = root[root[k]];
+            k = root[k];
+        }
+        return k;
+    }
+
+    /** Median length of the chords between opposite points in both poses, px; 0 when there are none. */
+    private double medianChord() {
+        int count = 0;
+        for (int pose = 0; pose < 2; pose++) {
+            count += poses[pose].size();
+        }
+        double[] c = new double[count];
+        int n = 0;
+        for (int pose = 0; pose < 2; pose++) {
+            if (opposite[pose] == null) {
+                continue;
+            }
+            PointSet p = poses[pose];
+            for (int i = 0; i < p.size(); i++) {
+                int j = opposite[pose][i];
+                if (j >= 0) {
+                    c[n++] = Math.hypot(p.x(i) - p.x(j), p.y(i) - p.y(j));
+                }
+            }
+        }
+        if (n == 0) {
+            return 0;
+        }
+        Arrays.sort(c, 0, n);
+        return c[n / 2];
+    }
 
     /** The smoothing term of a labelling: for each point, the share of its neighbours with another label. */
     private double boundary(int pose, int[] labels) {

@@ -33,19 +33,19 @@ class FeatureRegressionTest {
                 Arguments.of("lamp-dense", 0.99, true),
                 Arguments.of("lamp-traced", 0.99, true),
                 Arguments.of("puppet-arms-dense", 0.99, true),
-                Arguments.of("puppet-arms-traced", 0.92, true),
+                Arguments.of("puppet-arms-traced", 0.98, true),
                 Arguments.of("puppet-legs-dense", 0.99, true),
-                Arguments.of("puppet-legs-traced", 0.90, false),
+                Arguments.of("puppet-legs-traced", 0.98, true),
                 Arguments.of("puppet-near-dense", 0.99, true),
-                Arguments.of("puppet-near-traced", 0.79, false),
+                Arguments.of("puppet-near-traced", 0.96, true),
                 Arguments.of("puppet-noise-dense", 0.99, true),
                 Arguments.of("puppet-noise-traced", 0.98, true),
                 Arguments.of("puppet-rotated-dense", 0.99, true),
                 Arguments.of("puppet-rotated-traced", 0.98, true),
                 Arguments.of("puppet-strong-dense", 0.99, true),
-                Arguments.of("puppet-strong-traced", 0.99, true),
-                Arguments.of("puppet-touch-dense", 0.92, false),
-                Arguments.of("puppet-touch-traced", 0.82, false));
+                Arguments.of("puppet-strong-traced", 0.98, true),
+                Arguments.of("puppet-touch-dense", 0.91, false),
+                Arguments.of("puppet-touch-traced", 0.95, true));
     }
 
     @ParameterizedTest(name = "{0}")

@@ -147,4 +147,92 @@ class GlobalRefinementTest {
         }
         assertEquals(30 * (1 - GlobalRefinement.HIDDEN), energy[1] - energy[0], 1e-6);
     }
+
+    /** Adds the outline of the axis-aligned box [x0, x1] x [y0, y1], every px, leaving out its top or bottom edge. */
+    private static int box(double[] x, double[] y, int[] label, int n, int part, double x0, double x1, double y0,
+            double y1, boolean top, boolean bottom) {
+        for (double u = x0; u <= x1; u++) {
+            if (top) {
+                x[n] = u;
+                y[n] = y0;
+                label[n++] = part;
+            }
+            if (bottom) {
+                x[n] = u;
+                y[n] = y1;
+                label[n++] = part;
+            }
+        }
+        for (double v = y0 + 1; v < y1; v++) {
+            x[n] = x0;
+            y[n] = v;
+            label[n++] = part;
+            x[n] = x1;
+            y[n] = v;
+            label[n++] = part;
+        }
+        return n;
+    }
+
+    @Test
+    void aLimbMatchedToItsTwinOnTheFarSideCostsAPartForItsLostJoint() {
+        // a table: a 200 x 20 top and two alike 20 px legs hanging from it at x = 20 and x = 180;
+        // in pose 2 each leg turns by 20 degrees about the middle of its top
+        double[] x = new double[4000], y = new double[4000];
+        int[] part = new int[4000];
+        int n = 0;
+        for (double u = 0; u <= 200; u++) {
+            x[n] = u;
+            y[n] = -10;
+            part[n++] = 1;
+            boolean underLeg = (u > 10 && u < 30) || (u > 170 && u < 190);
+            if (!underLeg) {
+                x[n] = u;
+                y[n] = 10;
+                part[n++] = 1;
+            }
+        }
+        for (double v = -9; v < 10; v++) {
+            for (double u : new double[] {0, 200}) {
+                x[n] = u;
+                y[n] = v;
+                part[n++] = 1;
+            }
+        }
+        n = box(x, y, part, n, 2, 10, 30, 10, 90, false, true);
+        n = box(x, y, part, n, 3, 170, 190, 10, 90, false, true);
+        PointSet p1 = new PointSet(java.util.Arrays.copyOf(x, n), java.util.Arrays.copyOf(y, n));
+        RigidTransform turnLeft = RigidTransform.rotationAbout(Math.toRadians(20), 20, 10);
+        RigidTransform turnRight = RigidTransform.rotationAbout(Math.toRadians(20), 180, 10);
+        double[] x2 = new double[n], y2 = new double[n];
+        for (int i = 0; i < n; i++) {
+            RigidTransform m = part[i] == 1 ? RigidTransform.IDENTITY : part[i] == 2 ? turnLeft : turnRight;
+            x2[i] = m.applyX(p1.x(i), p1.y(i));
+            y2[i] = m.applyY(p1.x(i), p1.y(i));
+        }
+        PointSet p2 = new PointSet(x2, y2);
+        int[] labels = java.util.Arrays.copyOf(part, n);
+        double mergeCost = 5;
+        GlobalRefinement g = new GlobalRefinement(p1, p2, 1.5, 2.0, 3.0, 0.5, mergeCost, 10, 10, 60);
+
+        GlobalRefinement.Result truth = g.refine(labels, labels,
+                new RigidTransform[] {null, RigidTransform.IDENTITY, turnLeft, turnRight});
+
+        // each leg carried onto the other one: every point is explained as well as by the truth
+        RigidTransform leftOntoRight = turnRight.after(new RigidTransform(0, 160, 0));
+        RigidTransform rightOntoLeft = turnLeft.after(new RigidTransform(0, -160, 0));
+        int[] swapped2 = labels.clone();
+        for (int i = 0; i < n; i++) {
+            swapped2[i] = labels[i] == 2 ? 3 : labels[i] == 3 ? 2 : labels[i];
+        }
+        GlobalRefinement.Result swapped = g.refine(labels, swapped2,
+                new RigidTransform[] {null, RigidTransform.IDENTITY, leftOntoRight, rightOntoLeft});
+
+        assertEquals(3, truth.partCount());
+        assertEquals(3, swapped.partCount());
+        assertTrue(truth.explained > 0.99 && swapped.explained > 0.99,
+                "both explain the points: " + truth.explained + ", " + swapped.explained);
+        // neither leg is linked to the top by a joint any more: two sets beyond the first
+        assertEquals(2 * mergeCost, swapped.energy - truth.energy, 0.05 * mergeCost);
+    }
 }
