@@ -73,7 +73,15 @@ public final class FeaturePipeline {
             }
             timer.begin("Reseeding", 0.9);
             refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, tau, timer, shared);
-            refined = finish(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
+            // A part found or dropped at the end changes what is unexplained: look again. A pass
+            // that changed nothing would change nothing the next time either.
+            for (int pass = 0; pass < FINISH_PASSES; pass++) {
+                Refined again = finish(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
+                if (again == refined || (pass > 0 && !(again.result.energy < refined.result.energy))) {
+                    break;
+                }
+                refined = again;
+            }
             timer.begin("Refining motions", 0.95);
         }
         // the polish labels the points of a finer set, every point up to POLISH_FACTOR working sets
@@ -333,6 +341,14 @@ public final class FeaturePipeline {
         return PartPruning.pruned(refined, f -> f.result.labels1, f -> f.result.partCount(),
                 f -> f.result.energy, (f, drop) -> without(o1, o2, f, drop, options, r, tau));
     }
+
+    /**
+     * Passes of the last stages at most, each kept while it lowers the
+     * energy. On the benchmark (docs/benchmarks.md) 3 passes put one more
+     * pair right than one pass (66 against 65 of 90), none fewer; before the
+     * energy counted unlinked parts, the same repetition lost cases.
+     */
+    static final int FINISH_PASSES = 3;
 
     /** Rounds of reseeding at most; each tries every part of the best segmentation so far. */
     static final int RESEED_ROUNDS = 4;
