@@ -22,12 +22,14 @@ public final class Segmentation {
     private final double scale;
     private final Map<String, Double> stageMillis;
     private final double explained;
+    private final int unlinkedSets;
 
     /**
      * Below this share of explained points a segmentation is flagged as
-     * unreliable. On the generated benchmark (docs/benchmarks.md) 24 of the 30
-     * results below it are wrong; above it, 40 of 60 are right, so passing
-     * the flag is no proof.
+     * unreliable, and so is one with parts that no joint links to the rest
+     * (see {@link #unlinkedSets()}). On the generated benchmark
+     * (docs/benchmarks.md) the two flag 34 results, 23 of them wrong; of
+     * the 56 they pass, 55 are right.
      */
     public static final double RELIABLE_SHARE = 0.90;
 
@@ -53,6 +55,16 @@ public final class Segmentation {
     public Segmentation(String method, PointSet pose1, PointSet pose2, int[] labels1, int[] labels2,
             List<Part> parts, List<Joint> joints, double resolution, double scale, Map<String, Double> stageMillis,
             double explained) {
+        this(method, pose1, pose2, labels1, labels2, parts, joints, resolution, scale, stageMillis, explained, 0);
+    }
+
+    /**
+     * @param unlinkedSets sets of parts, beyond one, whose motions share no
+     *        joint with the rest where they touch (see {@link #unlinkedSets()})
+     */
+    public Segmentation(String method, PointSet pose1, PointSet pose2, int[] labels1, int[] labels2,
+            List<Part> parts, List<Joint> joints, double resolution, double scale, Map<String, Double> stageMillis,
+            double explained, int unlinkedSets) {
         if (labels1.length != pose1.size() || labels2.length != pose2.size()) {
             throw new IllegalArgumentException("one label per point is required");
         }
@@ -67,6 +79,18 @@ public final class Segmentation {
         this.scale = scale;
         this.stageMillis = Collections.unmodifiableMap(new LinkedHashMap<>(stageMillis));
         this.explained = explained;
+        this.unlinkedSets = unlinkedSets;
+    }
+
+    /**
+     * How many sets of parts, beyond one, no joint links to the others: two
+     * touching parts are linked when their motions move some point of their
+     * contact alike, to within the limbs' thickness. Every part of an
+     * articulated object hangs on the rest, so a result with unlinked parts
+     * has most likely matched some limb to the wrong one. 0 when not measured.
+     */
+    public int unlinkedSets() {
+        return unlinkedSets;
     }
 
     /**
@@ -80,20 +104,28 @@ public final class Segmentation {
     }
 
     /**
-     * ", explained 93.2%" or ", explained 71.0%: unreliable, ...", empty when the share
-     * was not measured; for one-line summaries.
+     * ", explained 93.2%", ", explained 71.0%: unreliable, ..." or ", explained
+     * 95.0%, 2 groups of parts without a joint to the rest: unreliable, ...",
+     * empty when the share was not measured; for one-line summaries.
      */
     public String confidenceNote() {
         if (Double.isNaN(explained)) {
             return "";
         }
-        return String.format(java.util.Locale.ROOT, ", explained %.1f%%%s", 100 * explained,
+        String unlinked = unlinkedSets == 0 ? ""
+                : unlinkedSets == 1 ? ", 1 group of parts without a joint to the rest"
+                        : ", " + unlinkedSets + " groups of parts without a joint to the rest";
+        return String.format(java.util.Locale.ROOT, ", explained %.1f%%%s%s", 100 * explained, unlinked,
                 reliable() ? "" : ": unreliable, check the result");
     }
 
-    /** False when the explained share was measured and is below {@link #RELIABLE_SHARE}. */
+    /**
+     * False when the explained share was measured and is below
+     * {@link #RELIABLE_SHARE}, or when some parts are not linked to the rest
+     * by a joint.
+     */
     public boolean reliable() {
-        return Double.isNaN(explained) || explained >= RELIABLE_SHARE;
+        return Double.isNaN(explained) || (explained >= RELIABLE_SHARE && unlinkedSets == 0);
     }
 
     /** Name of the pipeline that produced this result, e.g. "linear". */

@@ -17,7 +17,7 @@ import org.rigidparts.core.SegmentationOptions;
 public final class Benchmark {
     public static final String CSV_HEADER =
             "case,method,accuracy,adjusted_rand,predicted_parts,true_parts,joint_error_px,scored_points,excluded_points,"
-                    + "resolution,explained";
+                    + "resolution,explained,unlinked_sets,reliable";
 
     private Benchmark() {
     }
@@ -65,9 +65,11 @@ public final class Benchmark {
     public static void writeCsv(File file, String method, List<Score> scores) throws IOException {
         StringBuilder b = new StringBuilder(CSV_HEADER).append('\n');
         for (Score s : scores) {
-            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s%n", s.name(), method,
+            boolean measured = !Double.isNaN(s.explained());
+            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s,%s,%s%n", s.name(), method,
                     s.accuracy(), s.adjustedRand(), s.predictedParts(), s.trueParts(), fmt(s.jointError()),
-                    s.scoredPoints(), s.excludedPoints(), s.resolution(), share(s.explained())));
+                    s.scoredPoints(), s.excludedPoints(), s.resolution(), share(s.explained()),
+                    measured ? String.valueOf(s.unlinkedSets()) : "", measured ? (s.reliable() ? "yes" : "no") : ""));
         }
         File dir = file.getAbsoluteFile().getParentFile();
         if (dir != null && !dir.isDirectory() && !dir.mkdirs()) {

@@ -12,9 +12,17 @@ public final class Score {
     private final int excludedPoints;
     private final double resolution;
     private final double explained;
+    private final int unlinkedSets;
 
     Score(String name, double accuracy, double adjustedRand, int predictedParts, int trueParts, double jointError,
             int scoredPoints, int excludedPoints, double resolution, double explained) {
+        this(name, accuracy, adjustedRand, predictedParts, trueParts, jointError, scoredPoints, excludedPoints,
+                resolution, explained, 0);
+    }
+
+    Score(String name, double accuracy, double adjustedRand, int predictedParts, int trueParts, double jointError,
+            int scoredPoints, int excludedPoints, double resolution, double explained, int unlinkedSets) {
+        this.unlinkedSets = unlinkedSets;
         this.resolution = resolution;
         this.explained = explained;
         this.name = name;
@@ -44,6 +52,26 @@ public final class Score {
     /** The segmentation's own explained share (see Segmentation#explained), NaN if not measured. */
     public double explained() {
         return explained;
+    }
+
+    /** The segmentation's sets of parts no joint links (see Segmentation#unlinkedSets). */
+    public int unlinkedSets() {
+        return unlinkedSets;
+    }
+
+    /** The same score, of a segmentation with this many sets of parts no joint links. */
+    Score withUnlinkedSets(int sets) {
+        return new Score(name, accuracy, adjustedRand, predictedParts, trueParts, jointError, scoredPoints,
+                excludedPoints, resolution, explained, sets);
+    }
+
+    /**
+     * Whether the segmentation passed its own confidence checks (see
+     * Segmentation#reliable); true when it did not measure them.
+     */
+    public boolean reliable() {
+        return Double.isNaN(explained)
+                || (explained >= org.rigidparts.core.Segmentation.RELIABLE_SHARE && unlinkedSets == 0);
     }
 
     /** Share of scored points whose part is right after the best one-to-one matching of parts. */

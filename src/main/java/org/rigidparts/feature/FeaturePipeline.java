@@ -118,7 +118,7 @@ public final class FeaturePipeline {
         timer.end();
         Segmentation s = new Segmentation(NAME, prep.input(1), prep.input(2), input1, input2, parts, joints,
                 prep.inputResolution(), scale, timer.millis(),
-                refined != null ? refined.result.explained : Double.NaN);
+                refined != null ? refined.result.explained : Double.NaN, refined != null ? refined.result.unlinked : 0);
         progress.progress("Done", 1.0);
         return new FeatureResult(s, prep, diagnostics);
     }

@@ -118,10 +118,16 @@ public final class GlobalRefinement {
          * segmentations of the same pair.
          */
         public final double energy;
+        /**
+         * Sets of parts, beyond one, that no joint links (see unlinkedSets): 0
+         * for an articulated object whose parts all hang together.
+         */
+        public final int unlinked;
 
         Result(int[] labels1, int[] labels2, RigidTransform[] motions, double[] residuals, double explained,
-                int[] mapping, double energy) {
+                int[] mapping, double energy, int unlinked) {
             this.energy = energy;
+            this.unlinked = unlinked;
             this.labels1 = labels1;
             this.labels2 = labels2;
             this.motions = motions;
@@ -189,7 +195,8 @@ public final class GlobalRefinement {
         for (int k = 1; k <= given; k++) {
             givenMapping[k] = r.mapping[k];
         }
-        return new Result(r.labels1, r.labels2, r.motions, r.residuals, r.explained, givenMapping, r.energy);
+        return new Result(r.labels1, r.labels2, r.motions, r.residuals, r.explained, givenMapping, r.energy,
+                r.unlinked);
     }
 
     /**
@@ -652,9 +659,10 @@ public final class GlobalRefinement {
         for (int k = 1; k <= parts; k++) {
             finalMapping[k] = mapping[k] > 0 ? newId[mapping[k]] : 0;
         }
-        energy += JOINT_PENALTY * mergeCost * unlinkedSets(labels, t, alive, parts);
+        int unlinked = unlinkedSets(labels, t, alive, parts);
+        energy += JOINT_PENALTY * mergeCost * unlinked;
         return new Result(out[0], out[1], motions, residuals, total == 0 ? 0 : explained / (double) total,
-                finalMapping, energy + mergeCost * count);
+                finalMapping, energy + mergeCost * count, unlinked);
     }
 
 

@@ -31,4 +31,16 @@ class SegmentationTest {
         assertTrue(none.reliable());
         assertEquals("", none.confidenceNote());
     }
+
+    @Test
+    void partsNoJointLinksAreFlaggedThoughTheShareIsHigh() {
+        PointSet p = new PointSet(new double[] {0, 1}, new double[] {0, 0});
+        Segmentation unlinked = new Segmentation("feature", p, p, new int[] {1, 2}, new int[] {1, 2},
+                Collections.<Part>emptyList(), Collections.<Joint>emptyList(), 1, 10,
+                Collections.<String, Double>emptyMap(), 0.96, 2);
+        assertFalse(unlinked.reliable());
+        assertEquals(2, unlinked.unlinkedSets());
+        assertEquals(", explained 96.0%, 2 groups of parts without a joint to the rest: unreliable, check the result",
+                unlinked.confidenceNote());
+    }
 }
