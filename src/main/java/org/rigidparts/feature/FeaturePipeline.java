@@ -287,10 +287,11 @@ public final class FeaturePipeline {
      * first part, in place of RANSAC's: a wrong first part misleads all the
      * joint rotations after it, while a right part found later, a limb say,
      * leads them from a different start. A run that ends at a lower energy
-     * replaces the best, and its parts seed the next round. Only a result
-     * that explains too little to be reliable (Segmentation#RELIABLE_SHARE)
-     * is searched again: that is where the search most often went wrong, and
-     * a reliable result costs nothing more.
+     * replaces the best, and its parts seed the next round. Only an
+     * unreliable result (see Segmentation#reliable: too little explained, or
+     * parts that no joint links to the rest) is searched again: that is where
+     * the search most often went wrong, and a reliable result costs nothing
+     * more.
      */
     private static Refined reseeded(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
             SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
@@ -298,7 +299,8 @@ public final class FeaturePipeline {
         Refined best = found;
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
         int threads = options.threads();
-        for (int round = 0; round < RESEED_ROUNDS && best.result.explained < Segmentation.RELIABLE_SHARE; round++) {
+        for (int round = 0; round < RESEED_ROUNDS && (best.result.explained < Segmentation.RELIABLE_SHARE
+                || best.result.unlinked > 0); round++) {
             Refined start = best;
             List<java.util.concurrent.Callable<Refined>> jobs = new ArrayList<>();
             for (int k = 1; k <= start.result.partCount(); k++) {

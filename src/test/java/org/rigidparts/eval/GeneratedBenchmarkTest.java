@@ -34,13 +34,13 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 22/30, 0.9385; medium 23/30, 0.9498; hard 21/30, 0.9191
-        RIGHT_FLOOR.put(Tier.EASY, 22);
-        RIGHT_FLOOR.put(Tier.MEDIUM, 23);
-        RIGHT_FLOOR.put(Tier.HARD, 21);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.938);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.949);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.919);
+        // measured (docs/benchmarks.md): easy 21/30, 0.9373; medium 24/30, 0.9542; hard 22/30, 0.9250
+        RIGHT_FLOOR.put(Tier.EASY, 21);
+        RIGHT_FLOOR.put(Tier.MEDIUM, 24);
+        RIGHT_FLOOR.put(Tier.HARD, 22);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.937);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.954);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.925);
     }
 
     private static List<Score> scores;
