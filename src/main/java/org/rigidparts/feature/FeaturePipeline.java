@@ -61,18 +61,24 @@ public final class FeaturePipeline {
             double tau = residualThreshold(o1, o2, r);
             refined = refine(o1, o2, detected, labels1, labels2, options, r, tau);
             refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
+            // every segmentation the search makes, for the fusion
+            List<Refined> pool = new ArrayList<>();
+            pool.add(refined);
             // Several first parts: the discovery hangs on its first part, so start again from
             // RANSAC's runners-up and keep the segmentation that explains the points best.
             for (Refined other : alternatives(o1, o2, d1, d2, options, r, scale, tau, timer, shared)) {
                 if (other == null) {
                     break; // RANSAC had no more runners-up
                 }
+                pool.add(other);
                 if (other.result.energy < refined.result.energy) {
                     refined = other;
                 }
             }
             timer.begin("Reseeding", 0.9);
-            refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, tau, timer, shared);
+            refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, tau, timer, shared, pool);
+            timer.begin("Fusing", 0.92);
+            refined = fused(o1, o2, refined, pool, options, r, tau);
             // A part found or dropped at the end changes what is unexplained: look again. A pass
             // that changed nothing would change nothing the next time either.
             for (int pass = 0; pass < FINISH_PASSES; pass++) {
@@ -169,16 +175,29 @@ public final class FeaturePipeline {
      */
     private static Refined refine(PointSet o1, PointSet o2, RigidTransform[] start, List<int[]> links,
             List<double[]> at, int[] labels1, int[] labels2, SegmentationOptions options, double r, double tau) {
-        double reach = CURVE_REACH * r;
-        int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
-        GlobalRefinement g = new GlobalRefinement(o1, o2, tau, options.growRadius(r), reach, SMOOTHING,
-                MERGE_SHARE * Math.min(min1, min2), min1, min2, LINK_SHARE * PreparedPair.gyration(o1));
-        GlobalRefinement.Result res = g.refine(labels1, labels2, start);
+        GlobalRefinement.Result res = refinement(o1, o2, options, r, tau).refine(labels1, labels2, start);
+        List<int[]> mapped = new ArrayList<>();
+        List<double[]> mappedAt = new ArrayList<>();
+        for (int k = 0; k < links.size(); k++) {
+            mapped.add(new int[] {res.mapping[links.get(k)[0]], res.mapping[links.get(k)[1]]});
+            mappedAt.add(at.get(k));
+        }
+        return withJoints(o1, res, mapped, mappedAt);
+    }
+
+    /**
+     * The refined segmentation with a joint for each link ({parent, child}
+     * among its labels) that joins two different live parts, once per pair:
+     * placed where both motions agree near the estimate {@code at} (x1, y1 in
+     * pose 1), else at the estimate.
+     */
+    private static Refined withJoints(PointSet o1, GlobalRefinement.Result res, List<int[]> links,
+            List<double[]> at) {
         List<Joint> joints = new ArrayList<>();
         List<int[]> kept = new ArrayList<>();
         java.util.Set<Long> seen = new java.util.HashSet<>();
         for (int k = 0; k < links.size(); k++) {
-            int parent = res.mapping[links.get(k)[0]], child = res.mapping[links.get(k)[1]];
+            int parent = links.get(k)[0], child = links.get(k)[1];
             if (parent == 0 || child == 0 || parent == child || !seen.add(pairKey(parent, child))) {
                 continue;
             }
@@ -192,6 +211,105 @@ public final class FeaturePipeline {
             kept.add(new int[] {parent, child});
         }
         return new Refined(res, joints, kept);
+    }
+
+    /** The global refinement of the pair at residual threshold tau, with the pipeline's settings. */
+    private static GlobalRefinement refinement(PointSet o1, PointSet o2, SegmentationOptions options, double r,
+            double tau) {
+        int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
+        return new GlobalRefinement(o1, o2, tau, options.growRadius(r), CURVE_REACH * r, SMOOTHING,
+                MERGE_SHARE * Math.min(min1, min2), min1, min2, LINK_SHARE * PreparedPair.gyration(o1));
+    }
+
+    /**
+     * Links for a segmentation that no discovery linked (a fused one): a
+     * spanning tree over the parts that touch in pose 1, taking first the
+     * pairs whose motions agree best somewhere along their contact (where a
+     * joint would be), rooted at the part with the most points.
+     */
+    private static Refined linkedByContact(PointSet o1, GlobalRefinement.Result res, double adjacency) {
+        int parts = res.partCount();
+        int[][] members = new int[parts + 1][];
+        for (int k = 1; k <= parts; k++) {
+            members[k] = IntList.indicesOf(res.labels1, k);
+        }
+        // {disagreement, a, b, x, y} for each touching pair a < b
+        List<double[]> pairs = new ArrayList<>();
+        for (int b = 1; b <= parts; b++) {
+            if (members[b].length == 0) {
+                continue;
+            }
+            GridIndex ib = new GridIndex(o1.subset(members[b]), Math.max(1.0, adjacency));
+            for (int a = 1; a <= parts; a++) {
+                if (a == b) {
+                    continue;
+                }
+                RigidTransform ta = res.motions[a], tb = res.motions[b];
+                for (int i : members[a]) {
+                    double x = o1.x(i), y = o1.y(i);
+                    if (!ib.anyWithin(x, y, adjacency)) {
+                        continue;
+                    }
+                    double d = Math.hypot(ta.applyX(x, y) - tb.applyX(x, y), ta.applyY(x, y) - tb.applyY(x, y));
+                    pairs.add(new double[] {d, Math.min(a, b), Math.max(a, b), x, y});
+                }
+            }
+        }
+        pairs.sort((p, q) -> Double.compare(p[0], q[0]));
+        int[] root = new int[parts + 1];
+        for (int k = 0; k <= parts; k++) {
+            root[k] = k;
+        }
+        List<List<double[]>> edges = new ArrayList<>();
+        for (int k = 0; k <= parts; k++) {
+            edges.add(new ArrayList<>());
+        }
+        for (double[] p : pairs) {
+            int a = (int) p[1], b = (int) p[2], ra = find(root, a), rb = find(root, b);
+            if (ra != rb) {
+                root[ra] = rb;
+                edges.get(a).add(new double[] {b, p[3], p[4]});
+                edges.get(b).add(new double[] {a, p[3], p[4]});
+            }
+        }
+        // parent before child, from the largest part outwards
+        int largest = 1;
+        for (int k = 1; k <= parts; k++) {
+            largest = members[k].length > members[largest].length ? k : largest;
+        }
+        List<int[]> links = new ArrayList<>();
+        List<double[]> at = new ArrayList<>();
+        boolean[] visited = new boolean[parts + 1];
+        java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
+        for (int start = 0; start <= parts; start++) {
+            int first = start == 0 ? largest : start;
+            if (first == 0 || visited[first]) {
+                continue;
+            }
+            visited[first] = true;
+            queue.add(first);
+            while (!queue.isEmpty()) {
+                int u = queue.poll();
+                for (double[] e : edges.get(u)) {
+                    int v = (int) e[0];
+                    if (!visited[v]) {
+                        visited[v] = true;
+                        links.add(new int[] {u, v});
+                        at.add(new double[] {e[1], e[2], e[1], e[2]});
+                        queue.add(v);
+                    }
+                }
+            }
+        }
+        return withJoints(o1, res, links, at);
+    }
+
+    private static int find(int[] root, int k) {
+        while (root[k] != k) {
+            root[k] = root[root[k]];
+            k = root[k];
+        }
+        return k;
     }
 
     /**
@@ -291,11 +409,11 @@ public final class FeaturePipeline {
      * unreliable result (see Segmentation#reliable: too little explained, or
      * parts that no joint links to the rest) is searched again: that is where
      * the search most often went wrong, and a reliable result costs nothing
-     * more.
+     * more. Every run's segmentation is added to {@code pool}.
      */
     private static Refined reseeded(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
             SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
-            IterativeSegmentation.Shared shared) {
+            IterativeSegmentation.Shared shared, List<Refined> pool) {
         Refined best = found;
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
         int threads = options.threads();
@@ -320,6 +438,7 @@ public final class FeaturePipeline {
             }
             // runs that only read what the first run left: side by side they give the same result
             for (Refined other : threads > 1 ? sideBySide(jobs, threads) : inOrder(jobs)) {
+                pool.add(other);
                 if (other.result.energy < best.result.energy) {
                     best = other;
                 }
@@ -329,6 +448,32 @@ public final class FeaturePipeline {
             }
         }
         return best;
+    }
+
+    /**
+     * Every segmentation the search made, fused one at a time into the best
+     * (see GlobalRefinement#fuse), the lowest energy first; a fusion stays
+     * when it lowers the energy. Each run of the discovery may have found
+     * different parts right, a limb here and its twin there, and the best run
+     * alone keeps the mistakes of its own. Fused segmentations come from no
+     * single discovery, so their joints are linked by contact.
+     */
+    private static Refined fused(PointSet o1, PointSet o2, Refined best, List<Refined> pool,
+            SegmentationOptions options, double r, double tau) {
+        GlobalRefinement g = refinement(o1, o2, options, r, tau);
+        List<Refined> order = new ArrayList<>(pool);
+        order.sort((x, y) -> Double.compare(x.result.energy, y.result.energy));
+        Refined fused = best;
+        for (Refined other : order) {
+            if (other == fused) {
+                continue;
+            }
+            Refined candidate = linkedByContact(o1, g.fuse(fused.result, other.result), 2 * options.growRadius(r));
+            if (candidate.result.energy < fused.result.energy) {
+                fused = candidate;
+            }
+        }
+        return fused;
     }
 
     /** The last stages: parts the discovery missed, limbs hidden in a part, and parts that do not pay. */

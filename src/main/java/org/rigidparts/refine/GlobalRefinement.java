@@ -200,6 +200,52 @@ public final class GlobalRefinement {
     }
 
     /**
+     * A fusion of two segmentations of the same pair (a fusion move): every
+     * point starts with the label of whichever segmentation explains it
+     * better, each judged under its own part's motion against that part's
+     * points in the other pose (ties go to {@code a}), and the whole is
+     * refined. Two searches that each found different parts right then give
+     * one segmentation with both; the energy tells whether it is better.
+     */
+    public Result fuse(Result a, Result b) {
+        int na = a.partCount(), nb = b.partCount();
+        RigidTransform[] motions = new RigidTransform[na + nb + 1];
+        System.arraycopy(a.motions, 1, motions, 1, na);
+        System.arraycopy(b.motions, 1, motions, na + 1, nb);
+        int[][] labels = new int[2][];
+        for (int pose = 0; pose < 2; pose++) {
+            int[] la = pose == 0 ? a.labels1 : a.labels2, lb = pose == 0 ? b.labels1 : b.labels2;
+            int[] oa = pose == 0 ? a.labels2 : a.labels1, ob = pose == 0 ? b.labels2 : b.labels1;
+            double[] ca = ownCosts(pose, la, oa, a.motions), cb = ownCosts(pose, lb, ob, b.motions);
+            labels[pose] = new int[la.length];
+            for (int i = 0; i < la.length; i++) {
+                labels[pose][i] = cb[i] < ca[i] ? lb[i] + na : la[i];
+            }
+        }
+        return refine(labels[0], labels[1], motions);
+    }
+
+    /** Each point's cost under its own label's motion, against that label's points in the other pose. */
+    private double[] ownCosts(int pose, int[] labels, int[] otherLabels, RigidTransform[] motions) {
+        PointSet p = poses[pose];
+        double[] c = new double[labels.length];
+        java.util.Arrays.fill(c, 1.0);
+        for (int k = 1; k < motions.length; k++) {
+            CurveDistance target = curveOf(1 - pose, otherLabels, k);
+            if (target == null) {
+                continue;
+            }
+            RigidTransform m = pose == 0 ? motions[k] : motions[k].inverse();
+            for (int i = 0; i < labels.length; i++) {
+                if (labels[i] == k) {
+                    c[i] = cost(target, p.x(i), p.y(i), m);
+                }
+            }
+        }
+        return c;
+    }
+
+    /**
      * A rigid part that came out as pieces far apart in pose 1 is most likely
      * two parts one motion happens to explain (two alike limbs, say): each
      * piece beyond the largest gets its own label with the same motion, to be

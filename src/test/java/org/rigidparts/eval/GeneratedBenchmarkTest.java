@@ -34,13 +34,13 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 21/30, 0.9373; medium 24/30, 0.9542; hard 22/30, 0.9250
-        RIGHT_FLOOR.put(Tier.EASY, 21);
-        RIGHT_FLOOR.put(Tier.MEDIUM, 24);
-        RIGHT_FLOOR.put(Tier.HARD, 22);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.937);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.954);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.925);
+        // measured (docs/benchmarks.md): easy 22/30, 0.9457; medium 27/30, 0.9643; hard 23/30, 0.9388
+        RIGHT_FLOOR.put(Tier.EASY, 22);
+        RIGHT_FLOOR.put(Tier.MEDIUM, 27);
+        RIGHT_FLOOR.put(Tier.HARD, 23);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.945);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.964);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.938);
     }
 
     private static List<Score> scores;
@@ -77,8 +77,9 @@ class GeneratedBenchmarkTest {
         }
         java.util.Collections.sort(errors);
         double median = errors.get(errors.size() / 2);
-        // measured: 0.80 spacings before the reseeding, less since; the target is 1.5
-        assertTrue(median <= 0.82, "median joint error " + median + " spacings");
+        // measured: 0.80 spacings before the reseeding, 0.61 before the fusion, 0.38 since (fused
+        // segmentations get a joint for every part, by contact); the target is 1.5
+        assertTrue(median <= 0.38, "median joint error " + median + " spacings");
     }
 
     @Test

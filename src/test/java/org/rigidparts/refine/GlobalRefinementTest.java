@@ -52,6 +52,35 @@ class GlobalRefinementTest {
     }
 
     @Test
+    void aFusionKeepsThePartsEachSegmentationGotRight() {
+        int[][] truth = new int[2][];
+        PointSet[] p = bars(30, truth);
+        GlobalRefinement g = refinement(p);
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(30), JOINT_X, 0);
+        int[] all1 = new int[truth[0].length], all2 = new int[truth[1].length];
+        java.util.Arrays.fill(all1, 1);
+        java.util.Arrays.fill(all2, 1);
+        // one search found only the first bar, another only the second
+        GlobalRefinement.Result first = g.refine(all1, all2, new RigidTransform[] {null, RigidTransform.IDENTITY});
+        GlobalRefinement.Result second = g.refine(all1, all2, new RigidTransform[] {null, turn});
+        assertEquals(1, first.partCount());
+        assertEquals(1, second.partCount());
+        GlobalRefinement.Result fused = g.fuse(first, second);
+        assertEquals(2, fused.partCount());
+        assertTrue(fused.energy < Math.min(first.energy, second.energy),
+                fused.energy + " against " + first.energy + " and " + second.energy);
+        assertTrue(fused.explained > 0.99, "explained " + fused.explained);
+        int wrong = 0;
+        for (int i = 0; i < truth[0].length; i++) {
+            // the fused labels are those of the first segmentation (1) and the second's (2), as the truth's
+            if (Math.abs(p[0].x(i) - JOINT_X) > 4 && fused.labels1[i] != truth[0][i]) {
+                wrong++;
+            }
+        }
+        assertEquals(0, wrong);
+    }
+
+    @Test
     void pointsGoToThePartWhoseMotionExplainsThem() {
         int[][] truth = new int[2][];
         PointSet[] p = bars(30, truth);
