@@ -28,33 +28,77 @@ public final class CurveDistance {
         int n = points.size();
         left = new int[n];
         right = new int[n];
-        final double reach2 = reach * reach;
         for (int i = 0; i < n; i++) {
-            final int self = i;
-            final double px = points.x(i), py = points.y(i);
-            int a = index.nearestExcluding(px, py, i);
-            if (a < 0 || d2(points, a, px, py) > reach2) {
-                left[i] = -1;
-                right[i] = -1;
-                continue;
-            }
-            final double ax = points.x(a) - px, ay = points.y(a) - py;
-            final int[] best = {-1};
-            final double[] bestD2 = {Double.POSITIVE_INFINITY};
-            index.forEachWithin(px, py, reach, j -> {
-                if (j == self) {
-                    return;
-                }
-                double bx = points.x(j) - px, by = points.y(j) - py;
-                double dd = bx * bx + by * by;
-                if (bx * ax + by * ay < 0 && (dd < bestD2[0] || (dd == bestD2[0] && j < best[0]))) {
-                    bestD2[0] = dd;
-                    best[0] = j;
-                }
-            });
-            left[i] = a;
-            right[i] = best[0];
+            link(i);
         }
+    }
+
+    private CurveDistance(PointSet points, double reach, int[] left, int[] right) {
+        this.points = points;
+        this.reach = reach;
+        this.index = new GridIndex(points, Math.max(1.0, reach / 2));
+        this.left = left;
+        this.right = right;
+    }
+
+    /**
+     * The curve of some of these points, {@code members} in ascending order:
+     * the same as a new CurveDistance of their subset, built faster. A point
+     * whose two curve neighbours are both members keeps them (the nearest
+     * point of the whole set is the nearest member, ties alike, since the
+     * members keep their order); only the others are searched again.
+     */
+    public CurveDistance subset(int[] members) {
+        PointSet sub = points.subset(members);
+        int[] local = new int[points.size()];
+        java.util.Arrays.fill(local, -1);
+        for (int k = 0; k < members.length; k++) {
+            local[members[k]] = k;
+        }
+        int[] l = new int[members.length], r = new int[members.length];
+        CurveDistance out = new CurveDistance(sub, reach, l, r);
+        for (int k = 0; k < members.length; k++) {
+            int i = members[k], a = left[i], b = right[i];
+            if (a < 0) {
+                l[k] = -1; // no neighbour within reach in the whole set, none among the members
+                r[k] = -1;
+            } else if (local[a] >= 0 && (b < 0 || local[b] >= 0)) {
+                l[k] = local[a];
+                r[k] = b < 0 ? -1 : local[b];
+            } else {
+                out.link(k);
+            }
+        }
+        return out;
+    }
+
+    /** Finds the two curve neighbours of point i. */
+    private void link(int i) {
+        final double reach2 = reach * reach;
+        final int self = i;
+        final double px = points.x(i), py = points.y(i);
+        int a = index.nearestExcluding(px, py, i);
+        if (a < 0 || d2(points, a, px, py) > reach2) {
+            left[i] = -1;
+            right[i] = -1;
+            return;
+        }
+        final double ax = points.x(a) - px, ay = points.y(a) - py;
+        final int[] best = {-1};
+        final double[] bestD2 = {Double.POSITIVE_INFINITY};
+        index.forEachWithin(px, py, reach, j -> {
+            if (j == self) {
+                return;
+            }
+            double bx = points.x(j) - px, by = points.y(j) - py;
+            double dd = bx * bx + by * by;
+            if (bx * ax + by * ay < 0 && (dd < bestD2[0] || (dd == bestD2[0] && j < best[0]))) {
+                bestD2[0] = dd;
+                best[0] = j;
+            }
+        });
+        left[i] = a;
+        right[i] = best[0];
     }
 
     public PointSet points() {

@@ -337,7 +337,7 @@ public final class GlobalRefinement {
 
     private CurveDistance curveOf(int pose, int[] labels, int k) {
         int[] m = IntList.indicesOf(labels, k);
-        return m.length == 0 ? null : new CurveDistance(poses[pose].subset(m), reach);
+        return m.length == 0 ? null : curves[pose].subset(m);
     }
 
     private double cost(CurveDistance target, double x, double y, RigidTransform m) {
@@ -557,7 +557,7 @@ public final class GlobalRefinement {
             Arrays.fill(c, 1);
             return c;
         }
-        CurveDistance target = new CurveDistance(poses[1 - pose].subset(other), reach);
+        CurveDistance target = curves[1 - pose].subset(other);
         PointSet p = poses[pose];
         for (int k = 0; k < own.length; k++) {
             c[k] = cost(target, p.x(own[k]), p.y(own[k]), m);
@@ -619,7 +619,7 @@ public final class GlobalRefinement {
             return start;
         }
         PointSet a = poses[0].subset(m1), b = poses[1].subset(m2);
-        CurveDistance ca = new CurveDistance(a, reach), cb = new CurveDistance(b, reach);
+        CurveDistance ca = curves[0].subset(m1), cb = curves[1].subset(m2);
         int n = m1.length + m2.length;
         double[] ax = new double[n], ay = new double[n], bx = new double[n], by = new double[n], w = new double[n];
         double[] foot = new double[2];

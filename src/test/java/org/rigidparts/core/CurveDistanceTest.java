@@ -34,6 +34,36 @@ class CurveDistanceTest {
     }
 
     @Test
+    void aSubsetsCurveIsTheCurveOfTheSubsetsPoints() {
+        // two rings, one inside the other, so that members near the gaps have neighbours outside the subset
+        PointSet outer = circle(60, 4, 0.1), inner = circle(52, 5, 0.2);
+        int n = outer.size() + inner.size();
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            PointSet from = i < outer.size() ? outer : inner;
+            int k = i < outer.size() ? i : i - outer.size();
+            x[i] = from.x(k);
+            y[i] = from.y(k);
+        }
+        PointSet all = new PointSet(x, y);
+        CurveDistance whole = new CurveDistance(all, 12);
+        java.util.Random r = new java.util.Random(3);
+        IntList pick = new IntList();
+        for (int i = 0; i < n; i++) {
+            if (r.nextDouble() < 0.6) {
+                pick.add(i);
+            }
+        }
+        int[] members = pick.toArray();
+        CurveDistance fast = whole.subset(members), fresh = new CurveDistance(all.subset(members), 12);
+        for (int q = 0; q < 500; q++) {
+            double qx = 30 + 140 * r.nextDouble(), qy = 30 + 140 * r.nextDouble();
+            assertEquals(fresh.distance(qx, qy), fast.distance(qx, qy), 0.0);
+            assertEquals(fresh.distanceAtMost(qx, qy, 5), fast.distanceAtMost(qx, qy, 5), 0.0);
+        }
+    }
+
+    @Test
     void cappedDistanceAgreesBelowTheCapAndIsInfiniteAbove() {
         PointSet ring = circle(60, 8, 0.3);
         CurveDistance c = new CurveDistance(ring, 24);
