@@ -618,8 +618,8 @@ public final class GlobalRefinement {
         if (m1.length < 2 || m2.length < 2) {
             return start;
         }
-        PointSet a = poses[0].subset(m1), b = poses[1].subset(m2);
         CurveDistance ca = curves[0].subset(m1), cb = curves[1].subset(m2);
+        PointSet a = ca.points(), b = cb.points();
         int n = m1.length + m2.length;
         double[] ax = new double[n], ay = new double[n], bx = new double[n], by = new double[n], w = new double[n];
         double[] foot = new double[2];
