@@ -228,7 +228,23 @@ public final class FeaturePipeline {
      * joint would be), rooted at the part with the most points.
      */
     private static Refined linkedByContact(PointSet o1, GlobalRefinement.Result res, double adjacency) {
+        List<int[]> links = new ArrayList<>();
+        List<double[]> at = new ArrayList<>();
+        contactTree(o1, res, adjacency, links, at);
+        return withJoints(o1, res, links, at);
+    }
+
+    /**
+     * The spanning tree of linkedByContact: fills {@code links} with
+     * {parent, child} pairs, parents first, and {@code at} with each
+     * link's contact point {x1, y1, x1, y1} in pose 1.
+     */
+    static void contactTree(PointSet o1, GlobalRefinement.Result res, double adjacency, List<int[]> links,
+            List<double[]> at) {
         int parts = res.partCount();
+        if (parts == 0) {
+            return;
+        }
         int[][] members = new int[parts + 1][];
         for (int k = 1; k <= parts; k++) {
             members[k] = IntList.indicesOf(res.labels1, k);
@@ -277,8 +293,6 @@ public final class FeaturePipeline {
         for (int k = 1; k <= parts; k++) {
             largest = members[k].length > members[largest].length ? k : largest;
         }
-        List<int[]> links = new ArrayList<>();
-        List<double[]> at = new ArrayList<>();
         boolean[] visited = new boolean[parts + 1];
         java.util.ArrayDeque<Integer> queue = new java.util.ArrayDeque<>();
         for (int start = 0; start <= parts; start++) {
@@ -301,7 +315,6 @@ public final class FeaturePipeline {
                 }
             }
         }
-        return withJoints(o1, res, links, at);
     }
 
     private static int find(int[] root, int k) {
