@@ -89,6 +89,8 @@ public final class FeaturePipeline {
                 refined = again;
             }
             timer.begin("Refining motions", 0.95);
+            // parts the discovery found by a RANSAC restart hang on no link yet
+            refined = linkedByContact(o1, refined, 2 * options.growRadius(r));
         }
         // the polish labels the points of a finer set, every point up to POLISH_FACTOR working sets
         PreparedPair labelled = prep;
@@ -222,22 +224,30 @@ public final class FeaturePipeline {
     }
 
     /**
-     * Links for a segmentation that no discovery linked (a fused one): a
-     * spanning tree over the parts that touch in pose 1, taking first the
-     * pairs whose motions agree best somewhere along their contact (where a
-     * joint would be), rooted at the part with the most points.
+     * The segmentation with its links completed by contact (see
+     * contactTree): the links it has stay, and every set of parts they
+     * leave apart gets a joint to a part it touches. A fused segmentation
+     * comes from no single discovery and has none to start from; a
+     * discovery leaves parts found by a RANSAC restart unlinked.
      */
+    private static Refined linkedByContact(PointSet o1, Refined found, double adjacency) {
+        List<int[]> links = new ArrayList<>(found.links);
+        List<double[]> at = found.jointPositions();
+        contactTree(o1, found.result, adjacency, links, at);
+        return withJoints(o1, found.result, links, at);
+    }
+
     private static Refined linkedByContact(PointSet o1, GlobalRefinement.Result res, double adjacency) {
-        List<int[]> links = new ArrayList<>();
-        List<double[]> at = new ArrayList<>();
-        contactTree(o1, res, adjacency, links, at);
-        return withJoints(o1, res, links, at);
+        return linkedByContact(o1, new Refined(res, new ArrayList<>(), new ArrayList<>()), adjacency);
     }
 
     /**
-     * The spanning tree of linkedByContact: fills {@code links} with
-     * {parent, child} pairs, parents first, and {@code at} with each
-     * link's contact point {x1, y1, x1, y1} in pose 1.
+     * Completes {@code links} ({parent, child} among the result's labels)
+     * to a spanning tree over the parts that touch in pose 1, taking first
+     * the touching pairs whose motions agree best somewhere along their
+     * contact, where a joint would be (Kruskal's order). Each new link is
+     * oriented away from the part with the most points and appended, with
+     * its contact point {x1, y1, x1, y1} appended to {@code at}.
      */
     static void contactTree(PointSet o1, GlobalRefinement.Result res, double adjacency, List<int[]> links,
             List<double[]> at) {
@@ -276,19 +286,28 @@ public final class FeaturePipeline {
         for (int k = 0; k <= parts; k++) {
             root[k] = k;
         }
+        // the tree's edges, {other part, x, y, 1 for a new one}; the links given come first
         List<List<double[]>> edges = new ArrayList<>();
         for (int k = 0; k <= parts; k++) {
             edges.add(new ArrayList<>());
+        }
+        for (int[] l : links) {
+            int ra = find(root, l[0]), rb = find(root, l[1]);
+            if (l[0] > 0 && l[1] > 0 && ra != rb) {
+                root[ra] = rb;
+                edges.get(l[0]).add(new double[] {l[1], 0, 0, 0});
+                edges.get(l[1]).add(new double[] {l[0], 0, 0, 0});
+            }
         }
         for (double[] p : pairs) {
             int a = (int) p[1], b = (int) p[2], ra = find(root, a), rb = find(root, b);
             if (ra != rb) {
                 root[ra] = rb;
-                edges.get(a).add(new double[] {b, p[3], p[4]});
-                edges.get(b).add(new double[] {a, p[3], p[4]});
+                edges.get(a).add(new double[] {b, p[3], p[4], 1});
+                edges.get(b).add(new double[] {a, p[3], p[4], 1});
             }
         }
-        // parent before child, from the largest part outwards
+        // orient the new links away from the largest part
         int largest = 1;
         for (int k = 1; k <= parts; k++) {
             largest = members[k].length > members[largest].length ? k : largest;
@@ -308,8 +327,10 @@ public final class FeaturePipeline {
                     int v = (int) e[0];
                     if (!visited[v]) {
                         visited[v] = true;
-                        links.add(new int[] {u, v});
-                        at.add(new double[] {e[1], e[2], e[1], e[2]});
+                        if (e[3] > 0) {
+                            links.add(new int[] {u, v});
+                            at.add(new double[] {e[1], e[2], e[1], e[2]});
+                        }
                         queue.add(v);
                     }
                 }

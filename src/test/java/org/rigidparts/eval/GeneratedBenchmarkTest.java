@@ -77,8 +77,8 @@ class GeneratedBenchmarkTest {
         }
         java.util.Collections.sort(errors);
         double median = errors.get(errors.size() / 2);
-        // measured: 0.80 spacings before the reseeding, 0.61 before the fusion, 0.38 since (fused
-        // segmentations get a joint for every part, by contact); the target is 1.5
+        // measured: 0.80 spacings before the reseeding, 0.61 before the fusion, 0.37 since (fused
+        // segmentations, and parts a discovery left unlinked, get a joint by contact); the target is 1.5
         assertTrue(median <= 0.38, "median joint error " + median + " spacings");
     }
 
