@@ -48,7 +48,7 @@ class ContactTreeTest {
         assertEquals(3, res.partCount());
         List<int[]> links = new ArrayList<>();
         List<double[]> at = new ArrayList<>();
-        FeaturePipeline.contactTree(p1, res, 4.0, links, at);
+        ContactTree.complete(p1, res, 4.0, links, at);
         assertEquals(2, links.size());
         // from the longest bar outwards, each link at the contact where the two motions agree
         assertArrayEquals(new int[] {1, 2}, links.get(0));
