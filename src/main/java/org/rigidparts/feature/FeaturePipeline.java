@@ -414,7 +414,20 @@ public final class FeaturePipeline {
         timer.begin("Limb splits", 0.935);
         refined = splitLimbs(o1, o2, refined, options, r, tau);
         timer.begin("Pruning parts", 0.94);
-        return PartPruning.pruned(refined, f -> f.result.labels1, f -> f.result.partCount(),
+        refined = pruned(o1, o2, refined, options, r, tau);
+        timer.begin("Piece splits", 0.945);
+        Refined split = splitPieces(o1, o2, refined, options, r, tau);
+        if (split == refined) {
+            return refined;
+        }
+        timer.begin("Pruning parts", 0.948);
+        return pruned(o1, o2, split, options, r, tau);
+    }
+
+    /** The segmentation without the parts whose dropping lowers the energy (see PartPruning). */
+    private static Refined pruned(PointSet o1, PointSet o2, Refined found, SegmentationOptions options, double r,
+            double tau) {
+        return PartPruning.pruned(found, f -> f.result.labels1, f -> f.result.partCount(),
                 f -> f.result.energy, (f, drop) -> without(o1, o2, f, drop, options, r, tau));
     }
 
@@ -537,6 +550,70 @@ public final class FeaturePipeline {
             best = better;
         }
         return best;
+    }
+
+    /** Rounds of piece splits at most, and proposals tried per round. */
+    static final int PIECE_ROUNDS = 4;
+    static final int PIECE_PROPOSALS = 3;
+
+    /**
+     * Proposals to split a part whose pose-1 points lie in pieces apart (see
+     * PieceSplits), largest gain first; one stays when the refined
+     * segmentation with it ends at a lower energy. The largest piece keeps
+     * the part's label; the others become parts linked by contact.
+     */
+    private static Refined splitPieces(PointSet o1, PointSet o2, Refined found, SegmentationOptions options,
+            double r, double tau) {
+        double adjacency = 2 * options.growRadius(r);
+        PieceSplits splits = new PieceSplits(o1, o2, tau, CURVE_REACH * r, adjacency, options.minPartPoints(o1.size()),
+                new Icp(options.icpIterations(), Math.max(1.0, r), options.matchTrim()));
+        Refined best = found;
+        for (int round = 0; round < PIECE_ROUNDS; round++) {
+            List<PieceSplits.Proposal> props = splits.propose(best.result.labels1, best.result.labels2,
+                    best.result.motions);
+            Refined better = null;
+            for (int p = 0; p < Math.min(PIECE_PROPOSALS, props.size()) && better == null; p++) {
+                Refined candidate = withPieces(o1, o2, best, props.get(p), adjacency, options, r, tau);
+                if (candidate.result.energy < best.result.energy) {
+                    better = candidate;
+                }
+            }
+            if (better == null) {
+                break;
+            }
+            best = better;
+        }
+        return best;
+    }
+
+    /** The segmentation with a part split into its pieces, refined; the part's pose-2 points are labelled anew. */
+    private static Refined withPieces(PointSet o1, PointSet o2, Refined found, PieceSplits.Proposal prop,
+            double adjacency, SegmentationOptions options, double r, double tau) {
+        int k = prop.part, parts = found.result.motions.length - 1, extra = prop.pieces.size() - 1;
+        int[] l1 = found.result.labels1.clone(), l2 = found.result.labels2.clone();
+        RigidTransform[] m = java.util.Arrays.copyOf(found.result.motions, parts + 1 + extra);
+        m[k] = prop.motions.get(0);
+        for (int p = 1; p <= extra; p++) {
+            m[parts + p] = prop.motions.get(p);
+            for (int i : prop.pieces.get(p)) {
+                l1[i] = parts + p;
+            }
+        }
+        for (int j = 0; j < l2.length; j++) {
+            if (l2[j] == k) {
+                l2[j] = 0;
+            }
+        }
+        List<int[]> links = new ArrayList<>(found.links);
+        List<double[]> at = found.jointPositions();
+        for (int p = 1; p <= extra; p++) {
+            double[] contact = contactWithNeighbour(o1, l1, prop.pieces.get(p), parts + p, adjacency);
+            if (contact != null) {
+                links.add(new int[] {(int) contact[2], parts + p});
+                at.add(new double[] {contact[0], contact[1], contact[0], contact[1]});
+            }
+        }
+        return refine(o1, o2, m, links, at, l1, l2, options, r, tau);
     }
 
     /**

@@ -34,11 +34,11 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 22/30, 0.9457; medium 27/30, 0.9643; hard 23/30, 0.9388
-        RIGHT_FLOOR.put(Tier.EASY, 22);
+        // measured (docs/benchmarks.md): easy 23/30, 0.9478; medium 27/30, 0.9643; hard 23/30, 0.9388
+        RIGHT_FLOOR.put(Tier.EASY, 23);
         RIGHT_FLOOR.put(Tier.MEDIUM, 27);
         RIGHT_FLOOR.put(Tier.HARD, 23);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.945);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.947);
         ACCURACY_FLOOR.put(Tier.MEDIUM, 0.964);
         ACCURACY_FLOOR.put(Tier.HARD, 0.938);
     }
