@@ -26,6 +26,9 @@ public final class GridIndex {
     /** Dense mode: cellStart[c] .. cellStart[c+1]-1 are the slots of cell c in {@link #items}. */
     private final int[] cellStart;
     private final int[] items;
+    /** The coordinates of the point in each slot of {@link #items}: a cell's points lie side by side in memory. */
+    private final double[] slotX;
+    private final double[] slotY;
     /** Sparse mode: open addressing from cell number to its slots [start, end); key -1 is empty. */
     private final long[] tableKey;
     private final int[] tableStart;
@@ -87,6 +90,8 @@ public final class GridIndex {
                 int c = cellOf[i];
                 items[cellStart[c] + fill[c]++] = i;
             }
+            slotX = slotCoordinates(points, items, true);
+            slotY = slotCoordinates(points, items, false);
             tableKey = null;
             tableStart = null;
             tableEnd = null;
@@ -107,6 +112,8 @@ public final class GridIndex {
             items[k] = (int) (order[k] & 0xffffff);
             distinct += k == 0 || (order[k] >>> 24) != (order[k - 1] >>> 24) ? 1 : 0;
         }
+        slotX = slotCoordinates(points, items, true);
+        slotY = slotCoordinates(points, items, false);
         int capacity = Integer.highestOneBit(Math.max(4, 2 * distinct)) << 1;
         tableKey = new long[capacity];
         tableStart = new int[capacity];
@@ -129,6 +136,14 @@ public final class GridIndex {
             k = end;
         }
         coarse = new GridIndex(points, minCell, true);
+    }
+
+    private static double[] slotCoordinates(PointSet points, int[] items, boolean x) {
+        double[] c = new double[items.length];
+        for (int s = 0; s < items.length; s++) {
+            c[s] = x ? points.x(items[s]) : points.y(items[s]);
+        }
+        return c;
     }
 
     private int slotOf(long cell) {
@@ -277,15 +292,14 @@ public final class GridIndex {
         }
         long range = range(gx, gy);
         for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
-            int i = items[s];
-            if (i == exclude) {
-                continue;
-            }
-            double dx = points.x(i) - qx, dy = points.y(i) - qy;
+            double dx = slotX[s] - qx, dy = slotY[s] - qy;
             double d2 = dx * dx + dy * dy;
-            if (d2 < bestD2 || (d2 == bestD2 && i < best)) {
-                bestD2 = d2;
-                best = i;
+            if (d2 <= bestD2) {
+                int i = items[s];
+                if (i != exclude && (d2 < bestD2 || i < best)) {
+                    bestD2 = d2;
+                    best = i;
+                }
             }
         }
         return best;
@@ -350,10 +364,9 @@ public final class GridIndex {
             for (int gx = x0; gx <= x1; gx++) {
                 long range = range(gx, gy);
                 for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
-                    int i = items[s];
-                    double dx = points.x(i) - qx, dy = points.y(i) - qy;
+                    double dx = slotX[s] - qx, dy = slotY[s] - qy;
                     if (dx * dx + dy * dy <= r2) {
-                        action.accept(i);
+                        action.accept(items[s]);
                     }
                 }
             }
