@@ -59,14 +59,15 @@ public final class FeaturePipeline {
         Refined refined = null;
         if (options.refine() && !detected.isEmpty()) {
             double tau = residualThreshold(o1, o2, r);
-            refined = refine(o1, o2, detected, labels1, labels2, options, r, tau);
-            refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
+            GlobalRefinement g = refinement(o1, o2, options, r, tau);
+            refined = refine(g, o1, detected, labels1, labels2);
+            refined = dropUnhinged(o1, refined, options, r, scale);
             // every segmentation the search makes, for the fusion
             List<Refined> pool = new ArrayList<>();
             pool.add(refined);
             // Several first parts: the discovery hangs on its first part, so start again from
             // RANSAC's runners-up and keep the segmentation that explains the points best.
-            for (Refined other : alternatives(o1, o2, d1, d2, options, r, scale, tau, timer, shared)) {
+            for (Refined other : alternatives(g, o1, o2, d1, d2, options, r, scale, timer, shared)) {
                 if (other == null) {
                     break; // RANSAC had no more runners-up
                 }
@@ -76,9 +77,9 @@ public final class FeaturePipeline {
                 }
             }
             timer.begin("Reseeding", 0.9);
-            refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, tau, timer, shared, pool);
+            refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, timer, shared, pool);
             timer.begin("Fusing", 0.92);
-            refined = fused(o1, o2, refined, pool, options, r, tau);
+            refined = fused(o1, refined, pool, options, r);
             // A part found or dropped at the end changes what is unexplained: look again. A pass
             // that changed nothing would change nothing the next time either.
             for (int pass = 0; pass < FINISH_PASSES; pass++) {
@@ -132,12 +133,15 @@ public final class FeaturePipeline {
     }
 
     private static final class Refined {
+        /** The refinement that made it; every segmentation of the pair shares one. */
+        final GlobalRefinement refinement;
         final GlobalRefinement.Result result;
         final List<Joint> joints;
         /** For each joint, {parent, child} among the result's labels. */
         final List<int[]> links;
 
-        Refined(GlobalRefinement.Result result, List<Joint> joints, List<int[]> links) {
+        Refined(GlobalRefinement refinement, GlobalRefinement.Result result, List<Joint> joints, List<int[]> links) {
+            this.refinement = refinement;
             this.result = result;
             this.joints = joints;
             this.links = links;
@@ -154,12 +158,12 @@ public final class FeaturePipeline {
     }
 
     /**
-     * Global refinement of the detected parts at residual threshold tau.
-     * Joints of the detection follow their parts through merges and are
-     * placed again with the refined motions.
+     * Global refinement of the detected parts by {@code g}. Joints of the
+     * detection follow their parts through merges and are placed again with
+     * the refined motions.
      */
-    private static Refined refine(PointSet o1, PointSet o2, List<DetectedPart> detected, int[] labels1,
-            int[] labels2, SegmentationOptions options, double r, double tau) {
+    private static Refined refine(GlobalRefinement g, PointSet o1, List<DetectedPart> detected, int[] labels1,
+            int[] labels2) {
         List<int[]> links = new ArrayList<>();
         List<double[]> at = new ArrayList<>();
         for (DetectedPart p : detected) {
@@ -168,23 +172,23 @@ public final class FeaturePipeline {
                 at.add(p.joint);
             }
         }
-        return refine(o1, o2, motions(detected), links, at, labels1, labels2, options, r, tau);
+        return refine(g, o1, motions(detected), links, at, labels1, labels2);
     }
 
     /**
      * @param links {parent, child} for each joint among the labels of {@code start}
      * @param at the joint estimates of the links, {x1, y1, ...} in pose 1
      */
-    private static Refined refine(PointSet o1, PointSet o2, RigidTransform[] start, List<int[]> links,
-            List<double[]> at, int[] labels1, int[] labels2, SegmentationOptions options, double r, double tau) {
-        GlobalRefinement.Result res = refinement(o1, o2, options, r, tau).refine(labels1, labels2, start);
+    private static Refined refine(GlobalRefinement g, PointSet o1, RigidTransform[] start, List<int[]> links,
+            List<double[]> at, int[] labels1, int[] labels2) {
+        GlobalRefinement.Result res = g.refine(labels1, labels2, start);
         List<int[]> mapped = new ArrayList<>();
         List<double[]> mappedAt = new ArrayList<>();
         for (int k = 0; k < links.size(); k++) {
             mapped.add(new int[] {res.mapping[links.get(k)[0]], res.mapping[links.get(k)[1]]});
             mappedAt.add(at.get(k));
         }
-        return withJoints(o1, res, mapped, mappedAt);
+        return withJoints(g, o1, res, mapped, mappedAt);
     }
 
     /**
@@ -193,7 +197,7 @@ public final class FeaturePipeline {
      * placed where both motions agree near the estimate {@code at} (x1, y1 in
      * pose 1), else at the estimate.
      */
-    private static Refined withJoints(PointSet o1, GlobalRefinement.Result res, List<int[]> links,
+    private static Refined withJoints(GlobalRefinement g, PointSet o1, GlobalRefinement.Result res, List<int[]> links,
             List<double[]> at) {
         List<Joint> joints = new ArrayList<>();
         List<int[]> kept = new ArrayList<>();
@@ -212,10 +216,15 @@ public final class FeaturePipeline {
                     res.motions[child].applyY(px, py)));
             kept.add(new int[] {parent, child});
         }
-        return new Refined(res, joints, kept);
+        return new Refined(g, res, joints, kept);
     }
 
-    /** The global refinement of the pair at residual threshold tau, with the pipeline's settings. */
+    /**
+     * The global refinement of the pair at residual threshold tau, with the
+     * pipeline's settings. It holds what depends on the points alone (curves,
+     * hull neighbours, opposite points, silhouettes), so one serves every
+     * segmentation of the pair, side by side too: it is never changed.
+     */
     private static GlobalRefinement refinement(PointSet o1, PointSet o2, SegmentationOptions options, double r,
             double tau) {
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
@@ -234,11 +243,12 @@ public final class FeaturePipeline {
         List<int[]> links = new ArrayList<>(found.links);
         List<double[]> at = found.jointPositions();
         ContactTree.complete(o1, found.result, adjacency, links, at);
-        return withJoints(o1, found.result, links, at);
+        return withJoints(found.refinement, o1, found.result, links, at);
     }
 
-    private static Refined linkedByContact(PointSet o1, GlobalRefinement.Result res, double adjacency) {
-        return linkedByContact(o1, new Refined(res, new ArrayList<>(), new ArrayList<>()), adjacency);
+    private static Refined linkedByContact(GlobalRefinement g, PointSet o1, GlobalRefinement.Result res,
+            double adjacency) {
+        return linkedByContact(o1, new Refined(g, res, new ArrayList<>(), new ArrayList<>()), adjacency);
     }
 
     /**
@@ -247,15 +257,15 @@ public final class FeaturePipeline {
      * run left in {@code shared}, so with more than one thread they run side
      * by side, each with its own timer, and give the same results.
      */
-    private static Refined[] alternatives(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2,
-            SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
+    private static Refined[] alternatives(GlobalRefinement g, PointSet o1, PointSet o2, Descriptors d1,
+            Descriptors d2, SegmentationOptions options, double r, double scale, StageTimer timer,
             IterativeSegmentation.Shared shared) {
         int n = LrpRansac.ALTERNATIVES;
         Refined[] out = new Refined[n];
         int threads = Math.min(n, options.threads());
         if (threads <= 1) {
             for (int v = 1; v <= n; v++) {
-                out[v - 1] = alternative(o1, o2, d1, d2, options, r, scale, tau, timer, shared, v);
+                out[v - 1] = alternative(g, o1, o2, d1, d2, options, r, scale, timer, shared, v);
                 if (out[v - 1] == null) {
                     break;
                 }
@@ -268,7 +278,7 @@ public final class FeaturePipeline {
         for (int v = 1; v <= n; v++) {
             final int variant = v;
             final StageTimer own = new StageTimer(timer.cancelOnly());
-            jobs.add(() -> alternative(o1, o2, d1, d2, options, r, scale, tau, own, shared, variant));
+            jobs.add(() -> alternative(g, o1, o2, d1, d2, options, r, scale, own, shared, variant));
         }
         return sideBySide(jobs, threads).toArray(new Refined[0]);
     }
@@ -316,8 +326,8 @@ public final class FeaturePipeline {
         }
     }
 
-    private static Refined alternative(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2,
-            SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
+    private static Refined alternative(GlobalRefinement g, PointSet o1, PointSet o2, Descriptors d1,
+            Descriptors d2, SegmentationOptions options, double r, double scale, StageTimer timer,
             IterativeSegmentation.Shared shared, int variant) {
         IterativeSegmentation alt = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
                 new FeatureDiagnostics(), timer, variant, shared);
@@ -325,8 +335,8 @@ public final class FeaturePipeline {
         if (!alt.variantFound()) {
             return null;
         }
-        Refined other = refine(o1, o2, found, alt.labels(1), alt.labels(2), options, r, tau);
-        return dropUnhinged(o1, o2, other, options, r, scale, tau);
+        Refined other = refine(g, o1, found, alt.labels(1), alt.labels(2));
+        return dropUnhinged(o1, other, options, r, scale);
     }
 
     /**
@@ -341,7 +351,7 @@ public final class FeaturePipeline {
      * more. Every run's segmentation is added to {@code pool}.
      */
     private static Refined reseeded(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
-            SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
+            SegmentationOptions options, double r, double scale, StageTimer timer,
             IterativeSegmentation.Shared shared, List<Refined> pool) {
         Refined best = found;
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
@@ -361,8 +371,8 @@ public final class FeaturePipeline {
                     IterativeSegmentation run = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
                             new FeatureDiagnostics(), own, 0, shared).seededWith(m1, m2, motion);
                     List<DetectedPart> parts = run.run();
-                    return dropUnhinged(o1, o2, refine(o1, o2, parts, run.labels(1), run.labels(2), options, r, tau),
-                            options, r, scale, tau);
+                    return dropUnhinged(o1, refine(start.refinement, o1, parts, run.labels(1), run.labels(2)),
+                            options, r, scale);
                 });
             }
             // runs that only read what the first run left: side by side they give the same result
@@ -387,9 +397,9 @@ public final class FeaturePipeline {
      * alone keeps the mistakes of its own. Fused segmentations come from no
      * single discovery, so their joints are linked by contact.
      */
-    private static Refined fused(PointSet o1, PointSet o2, Refined best, List<Refined> pool,
-            SegmentationOptions options, double r, double tau) {
-        GlobalRefinement g = refinement(o1, o2, options, r, tau);
+    private static Refined fused(PointSet o1, Refined best, List<Refined> pool, SegmentationOptions options,
+            double r) {
+        GlobalRefinement g = best.refinement;
         List<Refined> order = new ArrayList<>(pool);
         order.sort((x, y) -> Double.compare(x.result.energy, y.result.energy));
         Refined fused = best;
@@ -397,7 +407,7 @@ public final class FeaturePipeline {
             if (other == fused) {
                 continue;
             }
-            Refined candidate = linkedByContact(o1, g.fuse(fused.result, other.result), 2 * options.growRadius(r));
+            Refined candidate = linkedByContact(g, o1, g.fuse(fused.result, other.result), 2 * options.growRadius(r));
             if (candidate.result.energy < fused.result.energy) {
                 fused = candidate;
             }
@@ -410,25 +420,24 @@ public final class FeaturePipeline {
             SegmentationOptions options, double r, double scale, double tau, StageTimer timer) {
         timer.begin("Missed parts", 0.93);
         Refined refined = addMissedParts(o1, o2, d1, d2, found, options, r, scale, tau);
-        refined = dropUnhinged(o1, o2, refined, options, r, scale, tau);
+        refined = dropUnhinged(o1, refined, options, r, scale);
         timer.begin("Limb splits", 0.935);
         refined = splitLimbs(o1, o2, refined, options, r, tau);
         timer.begin("Pruning parts", 0.94);
-        refined = pruned(o1, o2, refined, options, r, tau);
+        refined = pruned(o1, refined);
         timer.begin("Piece splits", 0.945);
         Refined split = splitPieces(o1, o2, refined, options, r, tau);
         if (split == refined) {
             return refined;
         }
         timer.begin("Pruning parts", 0.948);
-        return pruned(o1, o2, split, options, r, tau);
+        return pruned(o1, split);
     }
 
     /** The segmentation without the parts whose dropping lowers the energy (see PartPruning). */
-    private static Refined pruned(PointSet o1, PointSet o2, Refined found, SegmentationOptions options, double r,
-            double tau) {
+    private static Refined pruned(PointSet o1, Refined found) {
         return PartPruning.pruned(found, f -> f.result.labels1, f -> f.result.partCount(),
-                f -> f.result.energy, (f, drop) -> without(o1, o2, f, drop, options, r, tau));
+                f -> f.result.energy, (f, drop) -> without(o1, f, drop));
     }
 
     /**
@@ -470,8 +479,8 @@ public final class FeaturePipeline {
                 if (prop == null) {
                     continue;
                 }
-                Refined candidate = withPart(o1, o2, best, prop.members1, prop.members2, prop.motion, 0, null,
-                        options, r, tau);
+                Refined candidate = withPart(o1, best, prop.members1, prop.members2, prop.motion, 0, null,
+                        2 * options.growRadius(r));
                 if (candidate.result.energy < best.result.energy) {
                     best = candidate;
                     better = true;
@@ -490,8 +499,8 @@ public final class FeaturePipeline {
      * {@code joint} ({x1, y1, x2, y2}); with parent 0, to the part it
      * touches most, at their contact.
      */
-    private static Refined withPart(PointSet o1, PointSet o2, Refined found, int[] members1, int[] members2,
-            RigidTransform motion, int parent, double[] joint, SegmentationOptions options, double r, double tau) {
+    private static Refined withPart(PointSet o1, Refined found, int[] members1, int[] members2,
+            RigidTransform motion, int parent, double[] joint, double adjacency) {
         int added = found.result.motions.length;
         int[] l1 = found.result.labels1.clone(), l2 = found.result.labels2.clone();
         for (int i : members1) {
@@ -508,13 +517,13 @@ public final class FeaturePipeline {
             links.add(new int[] {parent, added});
             at.add(joint);
         } else {
-            double[] contact = contactWithNeighbour(o1, l1, members1, added, 2 * options.growRadius(r));
+            double[] contact = contactWithNeighbour(o1, l1, members1, added, adjacency);
             if (contact != null) {
                 links.add(new int[] {(int) contact[2], added});
                 at.add(new double[] {contact[0], contact[1], contact[0], contact[1]});
             }
         }
-        return refine(o1, o2, m, links, at, l1, l2, options, r, tau);
+        return refine(found.refinement, o1, m, links, at, l1, l2);
     }
 
     /** Rounds of limb splits at most, and proposals tried per round. */
@@ -537,9 +546,9 @@ public final class FeaturePipeline {
             Refined better = null;
             for (int p = 0; p < Math.min(LIMB_PROPOSALS, props.size()) && better == null; p++) {
                 LimbSplits.Proposal prop = props.get(p);
-                Refined candidate = withPart(o1, o2, best, prop.members1, prop.members2, prop.motion, prop.parent,
+                Refined candidate = withPart(o1, best, prop.members1, prop.members2, prop.motion, prop.parent,
                         new double[] {prop.pivotX, prop.pivotY, prop.motion.applyX(prop.pivotX, prop.pivotY),
-                                prop.motion.applyY(prop.pivotX, prop.pivotY)}, options, r, tau);
+                                prop.motion.applyY(prop.pivotX, prop.pivotY)}, 2 * options.growRadius(r));
                 if (candidate.result.energy < best.result.energy) {
                     better = candidate;
                 }
@@ -573,7 +582,7 @@ public final class FeaturePipeline {
                     best.result.motions);
             Refined better = null;
             for (int p = 0; p < Math.min(PIECE_PROPOSALS, props.size()) && better == null; p++) {
-                Refined candidate = withPieces(o1, o2, best, props.get(p), adjacency, options, r, tau);
+                Refined candidate = withPieces(o1, best, props.get(p), adjacency);
                 if (candidate.result.energy < best.result.energy) {
                     better = candidate;
                 }
@@ -587,8 +596,7 @@ public final class FeaturePipeline {
     }
 
     /** The segmentation with a part split into its pieces, refined; the part's pose-2 points are labelled anew. */
-    private static Refined withPieces(PointSet o1, PointSet o2, Refined found, PieceSplits.Proposal prop,
-            double adjacency, SegmentationOptions options, double r, double tau) {
+    private static Refined withPieces(PointSet o1, Refined found, PieceSplits.Proposal prop, double adjacency) {
         int k = prop.part, parts = found.result.motions.length - 1, extra = prop.pieces.size() - 1;
         int[] l1 = found.result.labels1.clone(), l2 = found.result.labels2.clone();
         RigidTransform[] m = java.util.Arrays.copyOf(found.result.motions, parts + 1 + extra);
@@ -613,7 +621,7 @@ public final class FeaturePipeline {
                 at.add(new double[] {contact[0], contact[1], contact[0], contact[1]});
             }
         }
-        return refine(o1, o2, m, links, at, l1, l2, options, r, tau);
+        return refine(found.refinement, o1, m, links, at, l1, l2);
     }
 
     /**
@@ -621,8 +629,8 @@ public final class FeaturePipeline {
      * Hinges) with their motions, and refines again: their points go to the
      * parts that explain them best.
      */
-    private static Refined dropUnhinged(PointSet o1, PointSet o2, Refined found, SegmentationOptions options,
-            double r, double scale, double tau) {
+    private static Refined dropUnhinged(PointSet o1, Refined found, SegmentationOptions options, double r,
+            double scale) {
         GlobalRefinement.Result res = found.result;
         boolean[] drop = Hinges.unhinged(o1, res.labels1, res.motions, 2 * options.featureRadius(r, scale),
                 2 * options.growRadius(r), HINGE_SHARE);
@@ -630,12 +638,11 @@ public final class FeaturePipeline {
         for (boolean d : drop) {
             any |= d;
         }
-        return any ? without(o1, o2, found, drop, options, r, tau) : found;
+        return any ? without(o1, found, drop) : found;
     }
 
     /** The segmentation without the flagged parts and their motions, refined again. */
-    private static Refined without(PointSet o1, PointSet o2, Refined found, boolean[] drop,
-            SegmentationOptions options, double r, double tau) {
+    private static Refined without(PointSet o1, Refined found, boolean[] drop) {
         GlobalRefinement.Result res = found.result;
         int parts = res.motions.length - 1;
         // the kept parts, renumbered; the dropped ones' motions go too, so no point returns to them
@@ -664,7 +671,7 @@ public final class FeaturePipeline {
                 at.add(positions.get(k));
             }
         }
-        return refine(o1, o2, kept.toArray(new RigidTransform[0]), links, at, l1, l2, options, r, tau);
+        return refine(found.refinement, o1, kept.toArray(new RigidTransform[0]), links, at, l1, l2);
     }
 
     /** Only parts with fewer pose-1 points than this share of the median part are tested for a hinge. */
@@ -713,7 +720,8 @@ public final class FeaturePipeline {
         int[] l2 = PreparedPair.carry(working.object(2), found.result.labels2, f2, working.resolution());
         List<double[]> at = found.jointPositions();
         double r = target.resolution();
-        return refine(f1, f2, found.result.motions, found.links, at, l1, l2, options, r, residualThreshold(f1, f2, r));
+        return refine(refinement(f1, f2, options, r, residualThreshold(f1, f2, r)), f1, found.result.motions,
+                found.links, at, l1, l2);
     }
 
     /**
