@@ -563,7 +563,7 @@ public final class FeaturePipeline {
 
     /** Rounds of piece splits at most, and proposals tried per round. */
     static final int PIECE_ROUNDS = 4;
-    static final int PIECE_PROPOSALS = 3;
+    static final int PIECE_PROPOSALS = 1;
 
     /**
      * Proposals to split a part whose pose-1 points lie in pieces apart (see
