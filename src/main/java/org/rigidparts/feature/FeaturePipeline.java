@@ -539,16 +539,29 @@ public final class FeaturePipeline {
             double r, double tau) {
         LimbSplits splits = new LimbSplits(o1, o2, tau, CURVE_REACH * r, options.minPartPoints(o1.size()),
                 options.minPartPoints(o2.size()));
-        Refined best = found;
-        for (int round = 0; round < LIMB_ROUNDS; round++) {
-            List<LimbSplits.Proposal> props = splits.propose(best.result.labels1, best.result.labels2,
-                    best.result.motions);
-            Refined better = null;
-            for (int p = 0; p < Math.min(LIMB_PROPOSALS, props.size()) && better == null; p++) {
-                LimbSplits.Proposal prop = props.get(p);
-                Refined candidate = withPart(o1, best, prop.members1, prop.members2, prop.motion, prop.parent,
+        double adjacency = 2 * options.growRadius(r);
+        return inRounds(found, LIMB_ROUNDS, LIMB_PROPOSALS,
+                best -> splits.propose(best.result.labels1, best.result.labels2, best.result.motions),
+                (best, prop) -> withPart(o1, best, prop.members1, prop.members2, prop.motion, prop.parent,
                         new double[] {prop.pivotX, prop.pivotY, prop.motion.applyX(prop.pivotX, prop.pivotY),
-                                prop.motion.applyY(prop.pivotX, prop.pivotY)}, 2 * options.growRadius(r));
+                                prop.motion.applyY(prop.pivotX, prop.pivotY)}, adjacency));
+    }
+
+    /**
+     * Proposals kept by the energy, in rounds at most: each round offers the
+     * first {@code perRound} proposals for the best segmentation so far, in
+     * their order, and keeps the first whose refined segmentation ends at a
+     * lower energy; a round that keeps none ends them.
+     */
+    private static <P> Refined inRounds(Refined found, int rounds, int perRound,
+            java.util.function.Function<Refined, List<P>> propose,
+            java.util.function.BiFunction<Refined, P, Refined> withProposal) {
+        Refined best = found;
+        for (int round = 0; round < rounds; round++) {
+            List<P> props = propose.apply(best);
+            Refined better = null;
+            for (int p = 0; p < Math.min(perRound, props.size()) && better == null; p++) {
+                Refined candidate = withProposal.apply(best, props.get(p));
                 if (candidate.result.energy < best.result.energy) {
                     better = candidate;
                 }
@@ -576,23 +589,9 @@ public final class FeaturePipeline {
         double adjacency = 2 * options.growRadius(r);
         PieceSplits splits = new PieceSplits(o1, o2, tau, CURVE_REACH * r, adjacency, options.minPartPoints(o1.size()),
                 new Icp(options.icpIterations(), Math.max(1.0, r), options.matchTrim()));
-        Refined best = found;
-        for (int round = 0; round < PIECE_ROUNDS; round++) {
-            List<PieceSplits.Proposal> props = splits.propose(best.result.labels1, best.result.labels2,
-                    best.result.motions);
-            Refined better = null;
-            for (int p = 0; p < Math.min(PIECE_PROPOSALS, props.size()) && better == null; p++) {
-                Refined candidate = withPieces(o1, best, props.get(p), adjacency);
-                if (candidate.result.energy < best.result.energy) {
-                    better = candidate;
-                }
-            }
-            if (better == null) {
-                break;
-            }
-            best = better;
-        }
-        return best;
+        return inRounds(found, PIECE_ROUNDS, PIECE_PROPOSALS,
+                best -> splits.propose(best.result.labels1, best.result.labels2, best.result.motions),
+                (best, prop) -> withPieces(o1, best, prop, adjacency));
     }
 
     /** The segmentation with a part split into its pieces, refined; the part's pose-2 points are labelled anew. */
