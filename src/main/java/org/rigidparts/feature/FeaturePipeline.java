@@ -415,7 +415,7 @@ public final class FeaturePipeline {
         return fused;
     }
 
-    /** The last stages: parts the discovery missed, limbs hidden in a part, and parts that do not pay. */
+    /** The last stages: parts the discovery missed, limbs hidden in a part, parts that do not pay, parts in pieces. */
     private static Refined finish(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
             SegmentationOptions options, double r, double scale, double tau, StageTimer timer) {
         timer.begin("Missed parts", 0.93);
