@@ -80,14 +80,16 @@ public final class FeaturePipeline {
             refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, timer, shared, pool);
             timer.begin("Fusing", 0.92);
             refined = fused(o1, refined, pool, options, r);
-            // A part found or dropped at the end changes what is unexplained: look again. A pass
-            // that changed nothing would change nothing the next time either.
-            for (int pass = 0; pass < FINISH_PASSES; pass++) {
-                Refined again = finish(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
-                if (again == refined || (pass > 0 && !(again.result.energy < refined.result.energy))) {
-                    break;
+            Refined first = pool.get(0);
+            refined = finished(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
+            // The energy before the last stages foretells the energy after them poorly: a first
+            // part that took several limbs at once comes out right once the limb splits have cut
+            // it up. So an unreliable result is weighed against the first run's, finished too.
+            if (first != refined && !reliable(refined)) {
+                Refined other = finished(o1, o2, d1, d2, first, options, r, scale, tau, timer);
+                if (other.result.energy < refined.result.energy) {
+                    refined = other;
                 }
-                refined = again;
             }
             timer.begin("Refining motions", 0.95);
             // parts the discovery found by a RANSAC restart hang on no link yet
@@ -356,8 +358,7 @@ public final class FeaturePipeline {
         Refined best = found;
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
         int threads = options.threads();
-        for (int round = 0; round < RESEED_ROUNDS && (best.result.explained < Segmentation.RELIABLE_SHARE
-                || best.result.unlinked > 0); round++) {
+        for (int round = 0; round < RESEED_ROUNDS && !reliable(best); round++) {
             Refined start = best;
             List<java.util.concurrent.Callable<Refined>> jobs = new ArrayList<>();
             for (int k = 1; k <= start.result.partCount(); k++) {
@@ -432,6 +433,29 @@ public final class FeaturePipeline {
         }
         timer.begin("Pruning parts", 0.948);
         return pruned(o1, split);
+    }
+
+    /**
+     * The last stages, again while they lower the energy: a part found or
+     * dropped at the end changes what is unexplained. A pass that changed
+     * nothing would change nothing the next time either.
+     */
+    private static Refined finished(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
+            SegmentationOptions options, double r, double scale, double tau, StageTimer timer) {
+        Refined refined = found;
+        for (int pass = 0; pass < FINISH_PASSES; pass++) {
+            Refined again = finish(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
+            if (again == refined || (pass > 0 && !(again.result.energy < refined.result.energy))) {
+                break;
+            }
+            refined = again;
+        }
+        return refined;
+    }
+
+    /** Whether the result passes both checks of Segmentation#reliable. */
+    private static boolean reliable(Refined found) {
+        return found.result.explained >= Segmentation.RELIABLE_SHARE && found.result.unlinked == 0;
     }
 
     /** The segmentation without the parts whose dropping lowers the energy (see PartPruning). */

@@ -34,13 +34,13 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 23/30, 0.9478; medium 27/30, 0.9643; hard 23/30, 0.9388
-        RIGHT_FLOOR.put(Tier.EASY, 23);
+        // measured (docs/benchmarks.md): easy 24/30, 0.9572; medium 27/30, 0.9643; hard 23/30, 0.9393
+        RIGHT_FLOOR.put(Tier.EASY, 24);
         RIGHT_FLOOR.put(Tier.MEDIUM, 27);
         RIGHT_FLOOR.put(Tier.HARD, 23);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.947);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.957);
         ACCURACY_FLOOR.put(Tier.MEDIUM, 0.964);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.938);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.939);
     }
 
     private static List<Score> scores;
