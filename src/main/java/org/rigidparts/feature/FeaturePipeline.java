@@ -80,12 +80,12 @@ public final class FeaturePipeline {
             refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, timer, shared, pool);
             timer.begin("Fusing", 0.92);
             refined = fused(o1, refined, pool, options, r);
-            Refined first = pool.get(0);
+            Refined first = pool.get(0), fusedBest = refined;
             refined = finished(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
             // The energy before the last stages foretells the energy after them poorly: a first
             // part that took several limbs at once comes out right once the limb splits have cut
             // it up. So an unreliable result is weighed against the first run's, finished too.
-            if (first != refined && !reliable(refined)) {
+            if (first != fusedBest && !reliable(refined)) {
                 Refined other = finished(o1, o2, d1, d2, first, options, r, scale, tau, timer);
                 if (other.result.energy < refined.result.energy) {
                     refined = other;
