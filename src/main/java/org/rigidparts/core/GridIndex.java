@@ -35,6 +35,8 @@ public final class GridIndex {
     private final int[] tableEnd;
     private final int tableMask;
     private final GridIndex coarse;
+    /** See {@link #wider()}; null until a query needs it. */
+    private volatile GridIndex wider;
 
     /**
      * Fine cells kept in an array rather than a hash table, at most (256 KB):
@@ -324,6 +326,10 @@ public final class GridIndex {
         }
         int best = -1;
         for (int r = rStart; r <= rEnd; r++) {
+            if (r > rStart + FINE_RINGS && coarse == null) {
+                // far from every point: the same exact answer from cells four times as wide
+                return wider().search(qx, qy, exclude, maxDistance);
+            }
             int y0 = cy - r, y1 = cy + r;
             for (int gy = Math.max(0, y0); gy <= Math.min(ny - 1, y1); gy++) {
                 boolean edgeRow = gy == y0 || gy == y1;
@@ -340,6 +346,22 @@ public final class GridIndex {
             }
         }
         return best;
+    }
+
+    /**
+     * An index of the same points with cells four times as wide, built when a
+     * ring search first needs it: a query far from every point (an ICP start
+     * that is still far off, say) then looks at a few wide cells instead of
+     * hundreds of fine ones. It may be built twice by two threads at once,
+     * which costs only the time.
+     */
+    private GridIndex wider() {
+        GridIndex w = wider;
+        if (w == null) {
+            w = new GridIndex(points, 4 * cellSize, true);
+            wider = w;
+        }
+        return w;
     }
 
     /** Calls {@code action} with every point within {@code radius} of (qx, qy), inclusive. */

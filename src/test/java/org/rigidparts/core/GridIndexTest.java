@@ -39,6 +39,30 @@ class GridIndexTest {
     }
 
     @Test
+    void farQueriesOverAHullWithEmptyInsideGiveTheSameIndexAsBruteForce() {
+        // points on a circle, integer coordinates, so that ties happen: far queries walk many empty rings
+        int n = 400;
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            x[i] = Math.round(200 + 150 * Math.cos(2 * Math.PI * i / n));
+            y[i] = Math.round(200 + 150 * Math.sin(2 * Math.PI * i / n));
+        }
+        PointSet p = new PointSet(x, y);
+        GridIndex index = new GridIndex(p, 2);
+        Random q = new Random(5);
+        for (int t = 0; t < 500; t++) {
+            double qx = Math.round(q.nextDouble() * 1400 - 500), qy = Math.round(q.nextDouble() * 1400 - 500);
+            int expected = -1;
+            for (int i = 0; i < n; i++) {
+                if (expected < 0 || d2(p, i, qx, qy) < d2(p, expected, qx, qy)) {
+                    expected = i; // the lowest index among equally near points
+                }
+            }
+            assertEquals(expected, index.nearest(qx, qy), "query " + qx + ", " + qy);
+        }
+    }
+
+    @Test
     void boundedNearestIsTheNearestWhenCloseEnoughAndNoneOtherwise() {
         PointSet p = random(400, 4, 300);
         Random q = new Random(5);
