@@ -1,7 +1,9 @@
 package org.rigidparts.feature;
 
 import org.rigidparts.core.GridIndex;
+import org.rigidparts.core.IntList;
 import org.rigidparts.core.PointSet;
+import org.rigidparts.core.RegionGrowing;
 
 /**
  * Where a cluster touches a part, in one pose (thesis 4.2.6): the mean of the
@@ -27,5 +29,47 @@ final class ContactJoint {
             }
         }
         return count == 0 ? null : new double[] {sx / count, sy / count, count};
+    }
+
+    /**
+     * The places where a cluster touches a part, one estimate each: the
+     * contact midpoints grouped by single linkage at {@code link}. A cluster
+     * that holds several limbs (limbs overlapping in one pose) touches its
+     * parent at each limb's joint; their common mean lies at none of them.
+     * Returns {x, y, contacts} per place, largest first; empty when none.
+     */
+    static java.util.List<double[]> sites(PointSet cluster, PointSet part, GridIndex partIndex, double radius,
+            double link) {
+        IntList near = new IntList();
+        IntList partner = new IntList();
+        for (int i = 0; i < cluster.size(); i++) {
+            int j = partIndex.nearestWithin(cluster.x(i), cluster.y(i), radius);
+            if (j >= 0) {
+                near.add(i);
+                partner.add(j);
+            }
+        }
+        java.util.List<double[]> out = new java.util.ArrayList<>();
+        if (near.size() == 0) {
+            return out;
+        }
+        double[] mx = new double[near.size()], my = new double[near.size()];
+        for (int k = 0; k < mx.length; k++) {
+            mx[k] = 0.5 * (part.x(partner.get(k)) + cluster.x(near.get(k)));
+            my[k] = 0.5 * (part.y(partner.get(k)) + cluster.y(near.get(k)));
+        }
+        RegionGrowing.Components c = RegionGrowing.grow(new PointSet(mx, my), link);
+        double[][] sum = new double[c.count()][3];
+        for (int k = 0; k < mx.length; k++) {
+            double[] s = sum[c.componentOf(k)];
+            s[0] += mx[k];
+            s[1] += my[k];
+            s[2]++;
+        }
+        for (double[] s : sum) {
+            out.add(new double[] {s[0] / s[2], s[1] / s[2], s[2]});
+        }
+        out.sort((a, b) -> Double.compare(b[2], a[2]));
+        return out;
     }
 }

@@ -77,7 +77,7 @@ public final class FeaturePipeline {
                 }
             }
             timer.begin("Reseeding", 0.9);
-            refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, timer, shared, pool);
+            refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, timer, shared, pool, false);
             timer.begin("Fusing", 0.92);
             refined = fused(o1, refined, pool, options, r);
             Refined first = pool.get(0), fusedBest = refined;
@@ -87,6 +87,15 @@ public final class FeaturePipeline {
             // it up. So an unreliable result is weighed against the first run's, finished too.
             if (first != fusedBest && !reliable(refined)) {
                 Refined other = finished(o1, o2, d1, d2, first, options, r, scale, tau, timer);
+                if (other.result.energy < refined.result.energy) {
+                    refined = other;
+                }
+            }
+            // A cluster that holds several limbs touches its parent at each of their joints, and
+            // the mean of its contacts lies at none of them. So an unreliable result is weighed
+            // against a second search that links each contact place on its own.
+            if (!reliable(refined)) {
+                Refined other = bySite(g, o1, o2, d1, d2, pool, options, r, scale, tau, timer, shared);
                 if (other.result.energy < refined.result.energy) {
                     refined = other;
                 }
@@ -285,6 +294,48 @@ public final class FeaturePipeline {
         return sideBySide(jobs, threads).toArray(new Refined[0]);
     }
 
+    /**
+     * The search again with each place where a cluster touches a part linked
+     * on its own (see ContactJoint#sites): the first run and the runners-up,
+     * then reseeding from the best of them, both ways, and the fusion of
+     * everything found so far ({@code pool} too), finished. Two ways of
+     * linking give more segmentations to choose from, and the finished
+     * energies judge between them.
+     */
+    private static Refined bySite(GlobalRefinement g, PointSet o1, PointSet o2, Descriptors d1, Descriptors d2,
+            List<Refined> pool, SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
+            IterativeSegmentation.Shared shared) {
+        timer.begin("Search by contact place", 0.93);
+        List<java.util.concurrent.Callable<Refined>> jobs = new ArrayList<>();
+        int threads = Math.min(LrpRansac.ALTERNATIVES + 1, options.threads());
+        for (int v = 0; v <= LrpRansac.ALTERNATIVES; v++) {
+            final int variant = v;
+            final StageTimer own = threads > 1 ? new StageTimer(timer.cancelOnly()) : timer;
+            jobs.add(() -> {
+                IterativeSegmentation run = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
+                        new FeatureDiagnostics(), own, variant, shared).withContactSites();
+                List<DetectedPart> found = run.run();
+                if (variant > 0 && !run.variantFound()) {
+                    return null;
+                }
+                return dropUnhinged(o1, refine(g, o1, found, run.labels(1), run.labels(2)), options, r, scale);
+            });
+        }
+        List<Refined> all = new ArrayList<>(pool);
+        Refined best = null;
+        for (Refined run : threads > 1 ? sideBySide(jobs, threads) : inOrder(jobs)) {
+            if (run == null) {
+                break; // RANSAC had no more runners-up
+            }
+            all.add(run);
+            if (best == null || run.result.energy < best.result.energy) {
+                best = run;
+            }
+        }
+        best = reseeded(o1, o2, d1, d2, best, options, r, scale, timer, shared, all, true);
+        return finished(o1, o2, d1, d2, fused(o1, best, all, options, r), options, r, scale, tau, timer);
+    }
+
     /** The results of the jobs, run one after the other on this thread. */
     private static List<Refined> inOrder(List<java.util.concurrent.Callable<Refined>> jobs) {
         List<Refined> out = new ArrayList<>();
@@ -350,11 +401,13 @@ public final class FeaturePipeline {
      * unreliable result (see Segmentation#reliable: too little explained, or
      * parts that no joint links to the rest) is searched again: that is where
      * the search most often went wrong, and a reliable result costs nothing
-     * more. Every run's segmentation is added to {@code pool}.
+     * more. Every run's segmentation is added to {@code pool}. With
+     * {@code bothWays} each part seeds two runs, one linking the mean contact
+     * of each cluster and one each contact place (see bySite).
      */
     private static Refined reseeded(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
             SegmentationOptions options, double r, double scale, StageTimer timer,
-            IterativeSegmentation.Shared shared, List<Refined> pool) {
+            IterativeSegmentation.Shared shared, List<Refined> pool, boolean bothWays) {
         Refined best = found;
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
         int threads = options.threads();
@@ -367,14 +420,20 @@ public final class FeaturePipeline {
                     continue;
                 }
                 RigidTransform motion = start.result.motions[k];
-                StageTimer own = threads > 1 ? new StageTimer(timer.cancelOnly()) : timer;
-                jobs.add(() -> {
-                    IterativeSegmentation run = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
-                            new FeatureDiagnostics(), own, 0, shared).seededWith(m1, m2, motion);
-                    List<DetectedPart> parts = run.run();
-                    return dropUnhinged(o1, refine(start.refinement, o1, parts, run.labels(1), run.labels(2)),
-                            options, r, scale);
-                });
+                for (int mode = 0; mode <= (bothWays ? 1 : 0); mode++) {
+                    StageTimer own = threads > 1 ? new StageTimer(timer.cancelOnly()) : timer;
+                    boolean bySite = mode == 1;
+                    jobs.add(() -> {
+                        IterativeSegmentation run = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
+                                new FeatureDiagnostics(), own, 0, shared).seededWith(m1, m2, motion);
+                        if (bySite) {
+                            run.withContactSites();
+                        }
+                        List<DetectedPart> parts = run.run();
+                        return dropUnhinged(o1, refine(start.refinement, o1, parts, run.labels(1), run.labels(2)),
+                                options, r, scale);
+                    });
+                }
             }
             // runs that only read what the first run left: side by side they give the same result
             for (Refined other : threads > 1 ? sideBySide(jobs, threads) : inOrder(jobs)) {

@@ -241,15 +241,16 @@ final class IterativeSegmentation {
             List<int[]> c2 = clusters(o2, labels2, minPart2);
             PointSet p1 = o1.subset(p.members1), p2 = o2.subset(p.members2);
             GridIndex i1 = new GridIndex(p1, Math.max(1.0, adjacency)), i2 = new GridIndex(p2, Math.max(1.0, adjacency));
-            double[][] j1 = contacts(c1, o1, p1, i1);
-            double[][] j2 = contacts(c2, o2, p2, i2);
+            List<double[]> j1 = contacts(c1, o1, p1, i1);
+            List<double[]> j2 = contacts(c2, o2, p2, i2);
             int[] pair = bestPair(p, c1, j1, c2, j2);
             if (pair == null) {
                 return null;
             }
-            int[] a = c1.get(pair[0]), b = c2.get(pair[1]);
-            tried.add(key(p, a, b));
-            DetectedPart q = rotateIntoPlace(p, a, j1[pair[0]], b, j2[pair[1]]);
+            double[] ja = j1.get(pair[0]), jb = j2.get(pair[1]);
+            int[] a = c1.get((int) ja[3]), b = c2.get((int) jb[3]);
+            tried.add(key(p, a, ja, b, jb));
+            DetectedPart q = rotateIntoPlace(p, a, ja, b, jb);
             if (q != null) {
                 return q;
             }
@@ -307,74 +308,101 @@ final class IterativeSegmentation {
     }
 
     /**
-     * Pose-1 and pose-2 clusters whose joints are each other's closest, once
-     * the pose-1 joint is moved by the parent's motion (thesis 4.2.6), and
-     * not tried before; the pair with the largest pose-1 cluster first.
+     * Pose-1 and pose-2 contacts (indices into j1 and j2) that are each
+     * other's closest, once the pose-1 contact is moved by the parent's motion
+     * (thesis 4.2.6), and not tried before; the pair with the largest pose-1
+     * cluster first, then the one with the most contact points.
      */
-    private int[] bestPair(DetectedPart p, List<int[]> c1, double[][] j1, List<int[]> c2, double[][] j2) {
+    private int[] bestPair(DetectedPart p, List<int[]> c1, List<double[]> j1, List<int[]> c2, List<double[]> j2) {
         int[] best = null;
-        int bestSize = -1;
-        for (int a = 0; a < c1.size(); a++) {
-            if (j1[a] == null) {
-                continue;
-            }
-            double x = p.motion.applyX(j1[a][0], j1[a][1]), y = p.motion.applyY(j1[a][0], j1[a][1]);
+        double bestSize = -1, bestContacts = -1;
+        for (int a = 0; a < j1.size(); a++) {
+            double[] ja = j1.get(a);
+            double x = p.motion.applyX(ja[0], ja[1]), y = p.motion.applyY(ja[0], ja[1]);
             int b = closest(x, y, j2);
-            if (b < 0 || Math.hypot(j2[b][0] - x, j2[b][1] - y) > jointMatchDistance) {
+            if (b < 0 || Math.hypot(j2.get(b)[0] - x, j2.get(b)[1] - y) > jointMatchDistance) {
                 continue;
             }
-            if (closestBack(j2[b], j1, p.motion) != a || tried.contains(key(p, c1.get(a), c2.get(b)))) {
+            double[] jb = j2.get(b);
+            int[] ca = c1.get((int) ja[3]), cb = c2.get((int) jb[3]);
+            if (closestBack(jb, j1, p.motion) != a || tried.contains(key(p, ca, ja, cb, jb))) {
                 continue;
             }
-            if (c1.get(a).length > bestSize) {
-                bestSize = c1.get(a).length;
+            if (ca.length > bestSize || (ca.length == bestSize && ja[2] > bestContacts)) {
+                bestSize = ca.length;
+                bestContacts = ja[2];
                 best = new int[] {a, b};
             }
         }
         return best;
     }
 
-    private static int closest(double x, double y, double[][] joints) {
+    private static int closest(double x, double y, List<double[]> joints) {
         int best = -1;
         double bestD = Double.POSITIVE_INFINITY;
-        for (int k = 0; k < joints.length; k++) {
-            if (joints[k] != null) {
-                double d = Math.hypot(joints[k][0] - x, joints[k][1] - y);
-                if (d < bestD) {
-                    bestD = d;
-                    best = k;
-                }
+        for (int k = 0; k < joints.size(); k++) {
+            double d = Math.hypot(joints.get(k)[0] - x, joints.get(k)[1] - y);
+            if (d < bestD) {
+                bestD = d;
+                best = k;
             }
         }
         return best;
     }
 
-    private static int closestBack(double[] j, double[][] joints1, RigidTransform t) {
+    private static int closestBack(double[] j, List<double[]> joints1, RigidTransform t) {
         int best = -1;
         double bestD = Double.POSITIVE_INFINITY;
-        for (int k = 0; k < joints1.length; k++) {
-            if (joints1[k] != null) {
-                double x = t.applyX(joints1[k][0], joints1[k][1]), y = t.applyY(joints1[k][0], joints1[k][1]);
-                double d = Math.hypot(j[0] - x, j[1] - y);
-                if (d < bestD) {
-                    bestD = d;
-                    best = k;
-                }
+        for (int k = 0; k < joints1.size(); k++) {
+            double[] q = joints1.get(k);
+            double x = t.applyX(q[0], q[1]), y = t.applyY(q[0], q[1]);
+            double d = Math.hypot(j[0] - x, j[1] - y);
+            if (d < bestD) {
+                bestD = d;
+                best = k;
             }
         }
         return best;
     }
 
-    private double[][] contacts(List<int[]> clusters, PointSet o, PointSet part, GridIndex partIndex) {
-        double[][] j = new double[clusters.size()][];
+    /** Per contact place of every cluster: {x, y, contacts, cluster index}. */
+    private List<double[]> contacts(List<int[]> clusters, PointSet o, PointSet part, GridIndex partIndex) {
+        List<double[]> j = new ArrayList<>();
         for (int k = 0; k < clusters.size(); k++) {
-            j[k] = ContactJoint.estimate(o.subset(clusters.get(k)), part, partIndex, adjacency);
+            PointSet c = o.subset(clusters.get(k));
+            if (contactSites) {
+                for (double[] s : ContactJoint.sites(c, part, partIndex, adjacency, SITE_LINK * pivotReach)) {
+                    j.add(new double[] {s[0], s[1], s[2], k});
+                }
+            } else {
+                double[] s = ContactJoint.estimate(c, part, partIndex, adjacency);
+                if (s != null) {
+                    j.add(new double[] {s[0], s[1], s[2], k});
+                }
+            }
         }
         return j;
     }
 
-    private static String key(DetectedPart p, int[] a, int[] b) {
-        return p.id + ":" + a[0] + ":" + a.length + ":" + b[0] + ":" + b.length;
+    /**
+     * Contacts closer than this many pivot reaches belong to one place. The
+     * pivot search looks a reach around its estimate, so the two sides of one
+     * limb (a limb's width apart) give one place; limbs whose joints lie
+     * further apart give one each. Half a reach put fewer pairs right
+     * (docs/benchmarks.md).
+     */
+    static final double SITE_LINK = 1;
+    private boolean contactSites;
+
+    /** Links each contact place of a cluster on its own (see ContactJoint#sites) instead of their mean. */
+    IterativeSegmentation withContactSites() {
+        contactSites = true;
+        return this;
+    }
+
+    private static String key(DetectedPart p, int[] a, double[] ja, int[] b, double[] jb) {
+        return p.id + ":" + a[0] + ":" + a.length + ":" + Math.round(ja[0]) + ":" + Math.round(ja[1]) + ":" + b[0]
+                + ":" + b.length + ":" + Math.round(jb[0]) + ":" + Math.round(jb[1]);
     }
 
     /**

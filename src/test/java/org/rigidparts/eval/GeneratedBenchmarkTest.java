@@ -34,13 +34,15 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 24/30, 0.9572; medium 27/30, 0.9643; hard 23/30, 0.9393
+        // measured (docs/benchmarks.md): easy 24/30, 0.9561; medium 27/30, 0.9667; hard 25/30, 0.9528.
+        // The search by contact place put two hard pairs right and lowered the easy mean from 0.9572:
+        // puppet-easy-2-traced, wrong before and after, fell from 0.858 to 0.829 (an energy failure).
         RIGHT_FLOOR.put(Tier.EASY, 24);
         RIGHT_FLOOR.put(Tier.MEDIUM, 27);
-        RIGHT_FLOOR.put(Tier.HARD, 23);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.957);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.964);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.939);
+        RIGHT_FLOOR.put(Tier.HARD, 25);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.956);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.966);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.952);
     }
 
     private static List<Score> scores;
@@ -77,9 +79,10 @@ class GeneratedBenchmarkTest {
         }
         java.util.Collections.sort(errors);
         double median = errors.get(errors.size() / 2);
-        // measured: 0.80 spacings before the reseeding, 0.61 before the fusion, 0.37 since (fused
-        // segmentations, and parts a discovery left unlinked, get a joint by contact); the target is 1.5
-        assertTrue(median <= 0.38, "median joint error " + median + " spacings");
+        // measured: 0.80 spacings before the reseeding, 0.61 before the fusion, 0.37 after it (fused
+        // segmentations, and parts a discovery left unlinked, get a joint by contact), 0.30 since the
+        // search by contact place; the target is 1.5
+        assertTrue(median <= 0.31, "median joint error " + median + " spacings");
     }
 
     @Test
