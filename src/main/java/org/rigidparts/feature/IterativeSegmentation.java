@@ -388,10 +388,10 @@ final class IterativeSegmentation {
      * Contacts closer than this many pivot reaches belong to one place. The
      * pivot search looks a reach around its estimate, so the two sides of one
      * limb (a limb's width apart) give one place; limbs whose joints lie
-     * further apart give one each. Half a reach put fewer pairs right
-     * (docs/benchmarks.md).
+     * further apart give one each. On the benchmark (docs/benchmarks.md, over
+     * seeds 1-3) 0.75 put the most pairs right, against 0.25, 0.5 and 1.
      */
-    static final double SITE_LINK = 1;
+    static final double SITE_LINK = 0.75;
     private boolean contactSites;
 
     /** Links each contact place of a cluster on its own (see ContactJoint#sites) instead of their mean. */

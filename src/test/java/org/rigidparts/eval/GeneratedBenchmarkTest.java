@@ -34,15 +34,13 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 24/30, 0.9561; medium 27/30, 0.9667; hard 25/30, 0.9528.
-        // The search by contact place put two hard pairs right and lowered the easy mean from 0.9572:
-        // puppet-easy-2-traced, wrong before and after, fell from 0.858 to 0.829 (an energy failure).
+        // measured (docs/benchmarks.md): easy 24/30, 0.9592; medium 27/30, 0.9682; hard 26/30, 0.9617
         RIGHT_FLOOR.put(Tier.EASY, 24);
         RIGHT_FLOOR.put(Tier.MEDIUM, 27);
-        RIGHT_FLOOR.put(Tier.HARD, 25);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.956);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.966);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.952);
+        RIGHT_FLOOR.put(Tier.HARD, 26);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.959);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.968);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.961);
     }
 
     private static List<Score> scores;
@@ -80,9 +78,9 @@ class GeneratedBenchmarkTest {
         java.util.Collections.sort(errors);
         double median = errors.get(errors.size() / 2);
         // measured: 0.80 spacings before the reseeding, 0.61 before the fusion, 0.37 after it (fused
-        // segmentations, and parts a discovery left unlinked, get a joint by contact), 0.30 since the
+        // segmentations, and parts a discovery left unlinked, get a joint by contact), 0.29 since the
         // search by contact place; the target is 1.5
-        assertTrue(median <= 0.31, "median joint error " + median + " spacings");
+        assertTrue(median <= 0.30, "median joint error " + median + " spacings");
     }
 
     @Test
