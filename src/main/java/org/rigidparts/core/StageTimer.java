@@ -9,18 +9,25 @@ public final class StageTimer {
     private final ProgressListener progress;
     private String current;
     private long start;
+    /** The furthest fraction reported: progress never runs back. */
+    private double reached;
 
     public StageTimer(ProgressListener progress) {
         this.progress = progress;
     }
 
-    /** Ends the running stage, if any, and starts the next. */
+    /**
+     * Ends the running stage, if any, and starts the next. A later search that
+     * runs the earlier stages again (on one thread) reports them by name at
+     * the fraction already reached, so that a progress bar never moves back.
+     */
     public void begin(String stage, double fraction) {
         end();
         if (progress.isCancelled()) {
             throw new CancelledException();
         }
-        progress.progress(stage, fraction);
+        reached = Math.max(reached, fraction);
+        progress.progress(stage, reached);
         current = stage;
         start = System.nanoTime();
     }
