@@ -272,10 +272,30 @@ public final class GridIndex {
         int x1 = Math.min(nx - 1, (int) Math.floor((qx + maxDistance - originX) / cellSize));
         int y0 = Math.max(0, (int) Math.floor((qy - maxDistance - originY) / cellSize));
         int y1 = Math.min(ny - 1, (int) Math.floor((qy + maxDistance - originY) / cellSize));
+        if (x0 > x1) {
+            return -1;
+        }
         int best = -1;
+        double bestD2 = Double.POSITIVE_INFINITY;
         for (int gy = y0; gy <= y1; gy++) {
-            for (int gx = x0; gx <= x1; gx++) {
-                best = closest(gx, gy, exclude, qx, qy, best);
+            if (cellStart != null) {
+                // a row's cells lie side by side in the slots: one sweep over the row's span
+                int row = gy * nx;
+                for (int s = cellStart[row + x0], end = cellStart[row + x1 + 1]; s < end; s++) {
+                    double dx = slotX[s] - qx, dy = slotY[s] - qy;
+                    double d2 = dx * dx + dy * dy;
+                    if (d2 <= bestD2) {
+                        int i = items[s];
+                        if (i != exclude && (d2 < bestD2 || i < best)) {
+                            bestD2 = d2;
+                            best = i;
+                        }
+                    }
+                }
+            } else {
+                for (int gx = x0; gx <= x1; gx++) {
+                    best = closest(gx, gy, exclude, qx, qy, best);
+                }
             }
         }
         return best;
@@ -294,6 +314,23 @@ public final class GridIndex {
         }
         long range = range(gx, gy);
         for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
+            double dx = slotX[s] - qx, dy = slotY[s] - qy;
+            double d2 = dx * dx + dy * dy;
+            if (d2 <= bestD2) {
+                int i = items[s];
+                if (i != exclude && (d2 < bestD2 || i < best)) {
+                    bestD2 = d2;
+                    best = i;
+                }
+            }
+        }
+        return best;
+    }
+
+    /** As {@link #closest} over the cells xa..xb of one row of a dense grid, which lie side by side in the slots. */
+    private int rowClosest(int row, int xa, int xb, int exclude, double qx, double qy, int best) {
+        double bestD2 = best >= 0 ? d2(best, qx, qy) : Double.POSITIVE_INFINITY;
+        for (int s = cellStart[row + xa], end = cellStart[row + xb + 1]; s < end; s++) {
             double dx = slotX[s] - qx, dy = slotY[s] - qy;
             double d2 = dx * dx + dy * dy;
             if (d2 <= bestD2) {
@@ -333,6 +370,13 @@ public final class GridIndex {
             int y0 = cy - r, y1 = cy + r;
             for (int gy = Math.max(0, y0); gy <= Math.min(ny - 1, y1); gy++) {
                 boolean edgeRow = gy == y0 || gy == y1;
+                if (edgeRow && cellStart != null) {
+                    int xa = Math.max(0, cx - r), xb = Math.min(nx - 1, cx + r);
+                    if (xa <= xb) {
+                        best = rowClosest(gy * nx, xa, xb, exclude, qx, qy, best);
+                    }
+                    continue;
+                }
                 int step = edgeRow ? 1 : 2 * r;
                 for (int gx = cx - r; gx <= cx + r; gx += Math.max(1, step)) {
                     if (gx >= 0 && gx < nx) {
@@ -382,7 +426,20 @@ public final class GridIndex {
         y0 = Math.max(0, y0);
         x1 = Math.min(nx - 1, x1);
         y1 = Math.min(ny - 1, y1);
+        if (x0 > x1) {
+            return;
+        }
         for (int gy = y0; gy <= y1; gy++) {
+            if (cellStart != null) {
+                int row = gy * nx;
+                for (int s = cellStart[row + x0], end = cellStart[row + x1 + 1]; s < end; s++) {
+                    double dx = slotX[s] - qx, dy = slotY[s] - qy;
+                    if (dx * dx + dy * dy <= r2) {
+                        action.accept(items[s]);
+                    }
+                }
+                continue;
+            }
             for (int gx = x0; gx <= x1; gx++) {
                 long range = range(gx, gy);
                 for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {

@@ -144,6 +144,31 @@ class GridIndexTest {
     }
 
     @Test
+    void tiesGoToTheLowerIndexHoweverTheCellsAreSwept() {
+        // four points at distance 5 from (10, 10), listed so that the lowest index lies in the last cell swept
+        PointSet p = new PointSet(new double[] {10, 15, 5, 10}, new double[] {15, 10, 10, 5});
+        for (double cell : new double[] {1, 3, 20}) {
+            GridIndex index = new GridIndex(p, cell);
+            assertEquals(0, index.nearest(10, 10), "cell " + cell);
+            assertEquals(0, index.nearestWithin(10, 10, 5), "cell " + cell);
+            assertEquals(1, index.nearestExcluding(10, 10, 0), "cell " + cell);
+            assertEquals(-1, index.nearestWithin(10, 10, 4.9), "cell " + cell);
+        }
+    }
+
+    @Test
+    void boundedQueriesBesideTheGridFindNothingAndVisitNothing() {
+        PointSet p = random(200, 5, 100);
+        GridIndex index = new GridIndex(p, 2);
+        assertEquals(-1, index.nearestWithin(-50, 50, 10));
+        assertEquals(-1, index.nearestWithin(500, 500, 10));
+        int[] count = {0};
+        index.forEachWithin(-50, 50, 10, i -> count[0]++);
+        index.forEachWithin(500, 40, 10, i -> count[0]++);
+        assertEquals(0, count[0]);
+    }
+
+    @Test
     void nearestExcludingSkipsTheQueryPoint() {
         PointSet p = new PointSet(new double[] {0, 5, 20}, new double[] {0, 0, 0});
         GridIndex index = new GridIndex(p, 2);
