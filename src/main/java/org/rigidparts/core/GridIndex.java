@@ -232,9 +232,45 @@ public final class GridIndex {
         return i;
     }
 
-    /** True when some point lies within {@code radius} (inclusive) of (qx, qy). */
+    /**
+     * True when some point lies within {@code radius} (inclusive) of (qx, qy).
+     * A short query stops at the first such point it meets instead of
+     * looking for the nearest.
+     */
     public boolean anyWithin(double qx, double qy, double radius) {
-        return nearestWithin(qx, qy, radius) >= 0;
+        if (items.length == 0) {
+            return false;
+        }
+        if ((coarse != null && radius > FINE_RINGS * cellSize) || radius > BOX_CELLS * cellSize) {
+            return nearestWithin(qx, qy, radius) >= 0;
+        }
+        int x0 = Math.max(0, (int) Math.floor((qx - radius - originX) / cellSize));
+        int x1 = Math.min(nx - 1, (int) Math.floor((qx + radius - originX) / cellSize));
+        int y0 = Math.max(0, (int) Math.floor((qy - radius - originY) / cellSize));
+        int y1 = Math.min(ny - 1, (int) Math.floor((qy + radius - originY) / cellSize));
+        double r2 = radius * radius;
+        for (int gy = y0; gy <= y1 && x0 <= x1; gy++) {
+            for (int gx = x0; gx <= x1; gx++) {
+                int s, end;
+                if (cellStart != null) {
+                    // the whole row's span at once
+                    s = cellStart[gy * nx + x0];
+                    end = cellStart[gy * nx + x1 + 1];
+                    gx = x1;
+                } else {
+                    long range = range(gx, gy);
+                    s = (int) (range >>> 32);
+                    end = (int) range;
+                }
+                for (; s < end; s++) {
+                    double dx = slotX[s] - qx, dy = slotY[s] - qy;
+                    if (dx * dx + dy * dy <= r2) {
+                        return true;
+                    }
+                }
+            }
+        }
+        return false;
     }
 
     /**
