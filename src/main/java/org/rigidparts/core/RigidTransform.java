@@ -84,6 +84,9 @@ public final class RigidTransform {
     }
 
     static double normalizeAngle(double a) {
+        if (a > -Math.PI && a <= Math.PI) {
+            return a; // the remainder below would give a itself, only slower
+        }
         double r = Math.IEEEremainder(a, 2 * Math.PI);
         return r <= -Math.PI ? r + 2 * Math.PI : r;
     }

@@ -195,8 +195,7 @@ final class LrpRansac {
             double x = p.x(c[k]), y = p.y(c[k]);
             d[k] = Math.hypot(a.applyX(x, y) - b.applyX(x, y), a.applyY(x, y) - b.applyY(x, y));
         }
-        java.util.Arrays.sort(d);
-        return d[d.length / 2];
+        return org.rigidparts.core.Select.kth(d, d.length / 2);
     }
 
     /**
@@ -264,8 +263,7 @@ final class LrpRansac {
                 d[k] = Math.hypot(a.applyX(refX[k], refY[k]) - b.applyX(refX[k], refY[k]),
                         a.applyY(refX[k], refY[k]) - b.applyY(refX[k], refY[k]));
             }
-            java.util.Arrays.sort(d);
-            return d.length > 0 && d[d.length / 2] <= alike;
+            return d.length > 0 && org.rigidparts.core.Select.kth(d, d.length / 2) <= alike;
         }
     }
 

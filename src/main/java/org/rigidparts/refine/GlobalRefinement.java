@@ -9,6 +9,7 @@ import org.rigidparts.core.OppositePoints;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.Procrustes;
 import org.rigidparts.core.RigidTransform;
+import org.rigidparts.core.Select;
 import org.rigidparts.core.Silhouette;
 
 /**
@@ -475,14 +476,13 @@ public final class GlobalRefinement {
         if (m.length == 0) {
             return false;
         }
-        double[] d = new double[m.length];
         PointSet p = poses[0];
+        double[] d = new double[m.length];
         for (int k = 0; k < m.length; k++) {
             double x = p.x(m[k]), y = p.y(m[k]);
             d[k] = Math.hypot(ta.applyX(x, y) - tb.applyX(x, y), ta.applyY(x, y) - tb.applyY(x, y));
         }
-        Arrays.sort(d);
-        return d[d.length / 2] < ALIKE * tau;
+        return Select.kth(d, d.length / 2) < ALIKE * tau;
     }
 
     /** Median disagreement of two motions, in taus, up to which a merge is tried. */
