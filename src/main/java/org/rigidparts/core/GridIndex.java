@@ -312,22 +312,10 @@ public final class GridIndex {
             return -1;
         }
         int best = -1;
-        double bestD2 = Double.POSITIVE_INFINITY;
         for (int gy = y0; gy <= y1; gy++) {
             if (cellStart != null) {
                 // a row's cells lie side by side in the slots: one sweep over the row's span
-                int row = gy * nx;
-                for (int s = cellStart[row + x0], end = cellStart[row + x1 + 1]; s < end; s++) {
-                    double dx = slotX[s] - qx, dy = slotY[s] - qy;
-                    double d2 = dx * dx + dy * dy;
-                    if (d2 <= bestD2) {
-                        int i = items[s];
-                        if (i != exclude && (d2 < bestD2 || i < best)) {
-                            bestD2 = d2;
-                            best = i;
-                        }
-                    }
-                }
+                best = closestInSlots(cellStart[gy * nx + x0], cellStart[gy * nx + x1 + 1], exclude, qx, qy, best);
             } else {
                 for (int gx = x0; gx <= x1; gx++) {
                     best = closest(gx, gy, exclude, qx, qy, best);
@@ -343,30 +331,14 @@ public final class GridIndex {
      * so the answer does not depend on the order the cells are visited in.
      */
     private int closest(int gx, int gy, int exclude, double qx, double qy, int best) {
-        double bestD2 = Double.POSITIVE_INFINITY;
-        if (best >= 0) {
-            double dx = points.x(best) - qx, dy = points.y(best) - qy;
-            bestD2 = dx * dx + dy * dy;
-        }
         long range = range(gx, gy);
-        for (int s = (int) (range >>> 32), end = (int) range; s < end; s++) {
-            double dx = slotX[s] - qx, dy = slotY[s] - qy;
-            double d2 = dx * dx + dy * dy;
-            if (d2 <= bestD2) {
-                int i = items[s];
-                if (i != exclude && (d2 < bestD2 || i < best)) {
-                    bestD2 = d2;
-                    best = i;
-                }
-            }
-        }
-        return best;
+        return closestInSlots((int) (range >>> 32), (int) range, exclude, qx, qy, best);
     }
 
-    /** As {@link #closest} over the cells xa..xb of one row of a dense grid, which lie side by side in the slots. */
-    private int rowClosest(int row, int xa, int xb, int exclude, double qx, double qy, int best) {
+    /** As {@link #closest} over the slots [s, end): a cell, or a row of cells side by side in a dense grid. */
+    private int closestInSlots(int s, int end, int exclude, double qx, double qy, int best) {
         double bestD2 = best >= 0 ? d2(best, qx, qy) : Double.POSITIVE_INFINITY;
-        for (int s = cellStart[row + xa], end = cellStart[row + xb + 1]; s < end; s++) {
+        for (; s < end; s++) {
             double dx = slotX[s] - qx, dy = slotY[s] - qy;
             double d2 = dx * dx + dy * dy;
             if (d2 <= bestD2) {
@@ -409,7 +381,8 @@ public final class GridIndex {
                 if (edgeRow && cellStart != null) {
                     int xa = Math.max(0, cx - r), xb = Math.min(nx - 1, cx + r);
                     if (xa <= xb) {
-                        best = rowClosest(gy * nx, xa, xb, exclude, qx, qy, best);
+                        best = closestInSlots(cellStart[gy * nx + xa], cellStart[gy * nx + xb + 1], exclude, qx, qy,
+                                best);
                     }
                     continue;
                 }
