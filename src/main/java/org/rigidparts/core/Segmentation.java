@@ -28,7 +28,7 @@ public final class Segmentation {
      * Below this share of explained points a segmentation is flagged as
      * unreliable, and so is one with parts that no joint links to the rest
      * (see {@link #unlinkedSets()}). On the generated benchmark
-     * (docs/benchmarks.md) the two flag 19 results, 9 of them wrong; of
+     * (docs/benchmarks.md) the two flag 19 results, 8 of them wrong; of
      * the 71 they pass, 67 are right.
      */
     public static final double RELIABLE_SHARE = 0.90;

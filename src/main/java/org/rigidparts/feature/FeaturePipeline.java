@@ -60,43 +60,14 @@ public final class FeaturePipeline {
         if (options.refine() && !detected.isEmpty()) {
             double tau = residualThreshold(o1, o2, r);
             GlobalRefinement g = refinement(o1, o2, options, r, tau);
-            refined = refine(g, o1, detected, labels1, labels2);
-            refined = dropUnhinged(o1, refined, options, r, scale);
-            // every segmentation the search makes, for the fusion
-            List<Refined> pool = new ArrayList<>();
-            pool.add(refined);
-            // Several first parts: the discovery hangs on its first part, so start again from
-            // RANSAC's runners-up and keep the segmentation that explains the points best.
-            for (Refined other : alternatives(g, o1, o2, d1, d2, options, r, scale, timer, shared)) {
-                if (other == null) {
-                    break; // RANSAC had no more runners-up
-                }
-                pool.add(other);
-                if (other.result.energy < refined.result.energy) {
-                    refined = other;
-                }
-            }
-            timer.begin("Reseeding", 0.9);
-            refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, timer, shared, pool, false);
-            timer.begin("Fusing", 0.92);
-            refined = fused(o1, refined, pool, options, r);
-            Refined first = pool.get(0), fusedBest = refined;
-            refined = finished(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
-            // The energy before the last stages foretells the energy after them poorly: a first
-            // part that took several limbs at once comes out right once the limb splits have cut
-            // it up. So an unreliable result is weighed against the first run's, finished too.
-            if (first != fusedBest && !reliable(refined)) {
-                Refined other = finished(o1, o2, d1, d2, first, options, r, scale, tau, timer);
-                if (other.result.energy < refined.result.energy) {
-                    refined = other;
-                }
-            }
-            // A cluster that holds several limbs touches its parent at each of their joints, and
-            // the mean of its contacts lies at none of them. So an unreliable result is weighed
-            // against a second search that links each contact place on its own.
-            if (!reliable(refined)) {
-                Refined other = bySite(g, o1, o2, d1, d2, pool, options, r, scale, tau, timer, shared);
-                if (other.result.energy < refined.result.energy) {
+            refined = searched(g, o1, o2, d1, d2, detected, labels1, labels2, options, r, scale, tau, timer, shared);
+            // A part that no joint links to the rest is most often a limb attached in the wrong place:
+            // the discovery grows its clusters in pose 1, and where limbs overlap there, one cluster
+            // holds several of them, while pose 2 may show them apart. So such a result is weighed
+            // against the whole search run from pose 2 to pose 1.
+            if (refined.result.unlinked > 0) {
+                Refined other = reversed(g, o1, o2, d1, d2, options, r, scale, timer);
+                if (other != null && other.result.energy < refined.result.energy) {
                     refined = other;
                 }
             }
@@ -141,6 +112,90 @@ public final class FeaturePipeline {
                 refined != null ? refined.result.explained : Double.NaN, refined != null ? refined.result.unlinked : 0);
         progress.progress("Done", 1.0);
         return new FeatureResult(s, prep, diagnostics);
+    }
+
+    /**
+     * The search from the first run's detection to a finished segmentation:
+     * the runners-up, the reseeding, the fusion, the last stages, and for an
+     * unreliable result the first run finished too and the second search by
+     * contact place.
+     */
+    private static Refined searched(GlobalRefinement g, PointSet o1, PointSet o2, Descriptors d1, Descriptors d2,
+            List<DetectedPart> detected, int[] labels1, int[] labels2, SegmentationOptions options, double r,
+            double scale, double tau, StageTimer timer, IterativeSegmentation.Shared shared) {
+        Refined refined;
+        refined = refine(g, o1, detected, labels1, labels2);
+        refined = dropUnhinged(o1, refined, options, r, scale);
+        // every segmentation the search makes, for the fusion
+        List<Refined> pool = new ArrayList<>();
+        pool.add(refined);
+        // Several first parts: the discovery hangs on its first part, so start again from
+        // RANSAC's runners-up and keep the segmentation that explains the points best.
+        for (Refined other : alternatives(g, o1, o2, d1, d2, options, r, scale, timer, shared)) {
+            if (other == null) {
+                break; // RANSAC had no more runners-up
+            }
+            pool.add(other);
+            if (other.result.energy < refined.result.energy) {
+                refined = other;
+            }
+        }
+        timer.begin("Reseeding", 0.9);
+        refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, timer, shared, pool, false);
+        timer.begin("Fusing", 0.92);
+        refined = fused(o1, refined, pool, options, r);
+        Refined first = pool.get(0), fusedBest = refined;
+        refined = finished(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
+        // The energy before the last stages foretells the energy after them poorly: a first
+        // part that took several limbs at once comes out right once the limb splits have cut
+        // it up. So an unreliable result is weighed against the first run's, finished too.
+        if (first != fusedBest && !reliable(refined)) {
+            Refined other = finished(o1, o2, d1, d2, first, options, r, scale, tau, timer);
+            if (other.result.energy < refined.result.energy) {
+                refined = other;
+            }
+        }
+        // A cluster that holds several limbs touches its parent at each of their joints, and
+        // the mean of its contacts lies at none of them. So an unreliable result is weighed
+        // against a second search that links each contact place on its own.
+        if (!reliable(refined)) {
+            Refined other = bySite(g, o1, o2, d1, d2, pool, options, r, scale, tau, timer, shared);
+            if (other.result.energy < refined.result.energy) {
+                refined = other;
+            }
+        }
+        return refined;
+    }
+
+    /**
+     * The whole search with the poses exchanged, its result put back into
+     * this pair's terms (labels exchanged, motions inverted, joints at their
+     * pose-2 places) and refined by {@code g}, so that its energy compares
+     * with the forward search's; null when it detects nothing.
+     */
+    private static Refined reversed(GlobalRefinement g, PointSet o1, PointSet o2, Descriptors d1, Descriptors d2,
+            SegmentationOptions options, double r, double scale, StageTimer timer) {
+        timer.begin("Search from pose 2", 0.95);
+        IterativeSegmentation.Shared shared = new IterativeSegmentation.Shared();
+        IterativeSegmentation seg = new IterativeSegmentation(o2, o1, d2, d1, options, r, scale,
+                new FeatureDiagnostics(), timer, 0, shared);
+        List<DetectedPart> detected = seg.run();
+        if (detected.isEmpty()) {
+            return null;
+        }
+        double tau = residualThreshold(o2, o1, r);
+        GlobalRefinement back = refinement(o2, o1, options, r, tau);
+        Refined found = searched(back, o2, o1, d2, d1, detected, seg.labels(1), seg.labels(2), options, r, scale,
+                tau, timer, shared);
+        RigidTransform[] motions = new RigidTransform[found.result.motions.length];
+        for (int k = 1; k < motions.length; k++) {
+            motions[k] = found.result.motions[k].inverse();
+        }
+        List<double[]> at = new ArrayList<>();
+        for (Joint j : found.joints) {
+            at.add(new double[] {j.x2(), j.y2()});
+        }
+        return refine(g, o1, motions, found.links, at, found.result.labels2, found.result.labels1);
     }
 
     private static final class Refined {

@@ -34,12 +34,12 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 24/30, 0.9592; medium 27/30, 0.9682; hard 26/30, 0.9617
+        // measured (docs/benchmarks.md): easy 24/30, 0.9603; medium 28/30, 0.9715; hard 26/30, 0.9617
         RIGHT_FLOOR.put(Tier.EASY, 24);
-        RIGHT_FLOOR.put(Tier.MEDIUM, 27);
+        RIGHT_FLOOR.put(Tier.MEDIUM, 28);
         RIGHT_FLOOR.put(Tier.HARD, 26);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.959);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.968);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.960);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.971);
         ACCURACY_FLOOR.put(Tier.HARD, 0.961);
     }
 

@@ -61,6 +61,41 @@ class FeaturePipelineTest {
         assertEquals(180, j.y1(), 3.0);
     }
 
+    /**
+     * The search from pose 2 (used for results with parts no joint links)
+     * relies on the method treating both poses alike: with the poses
+     * exchanged it finds the same parts, the joint at its pose-2 place and
+     * the inverse motions.
+     */
+    @Test
+    void exchangedPosesGiveTheSamePartsTurnedBack() {
+        RenderedPose[] p = poses();
+        SegmentationOptions o = SegmentationOptions.defaults();
+        Segmentation forward = FeaturePipeline.run(p[0].points(), p[1].points(), o, ProgressListener.NONE);
+        Segmentation back = FeaturePipeline.run(p[1].points(), p[0].points(), o, ProgressListener.NONE);
+        assertEquals(2, back.parts().size());
+        assertEquals(1, back.joints().size());
+        Joint j = back.joints().get(0);
+        assertEquals(250, j.x2(), 3.0);
+        assertEquals(180, j.y2(), 3.0);
+        // the body's motion one way is the inverse of the other way's, up to the fits' precision
+        org.rigidparts.core.RigidTransform there = largest(forward).transform(), home = largest(back).transform();
+        double x = 170, y = 180;
+        double mx = there.applyX(x, y), my = there.applyY(x, y);
+        assertEquals(x, home.applyX(mx, my), 1.5);
+        assertEquals(y, home.applyY(mx, my), 1.5);
+    }
+
+    private static org.rigidparts.core.Part largest(Segmentation s) {
+        org.rigidparts.core.Part best = null;
+        for (org.rigidparts.core.Part q : s.parts()) {
+            if (best == null || q.pointsInPose1() > best.pointsInPose1()) {
+                best = q;
+            }
+        }
+        return best;
+    }
+
     @Test
     void aDiscoverySeededWithTheLimbFindsTheBodyThroughTheirJoint() {
         RenderedPose[] p = poses();
