@@ -32,6 +32,8 @@ import org.rigidparts.generate.LargeHull;
 public final class ScalingRun {
     static final int[] SIZES = {1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000};
     static final int RUNS = 3;
+    /** Runs of each pipeline on the smallest pair before any is measured. */
+    static final int WARM_UP = 10;
 
     private ScalingRun() {
     }
@@ -44,6 +46,14 @@ public final class ScalingRun {
         double[][] heapMb = new double[methods.length][SIZES.length];
         int[] points = new int[SIZES.length];
         SegmentationOptions options = SegmentationOptions.defaults();
+        // One warm-up run per size leaves the smallest, measured first, on code the JIT has not
+        // compiled yet: warm both pipelines up on it first, so that its time is warm like the rest.
+        LargeHull.Pose2D[] first = LargeHull.puppetPair(SIZES[0]);
+        for (int k = 0; k < WARM_UP; k++) {
+            for (Method m : methods) {
+                RigidParts.segment(first[0].points, first[1].points, m, options);
+            }
+        }
         for (int s = 0; s < SIZES.length; s++) {
             LargeHull.Pose2D[] pair = LargeHull.puppetPair(SIZES[s]);
             PointSet a = pair[0].points, b = pair[1].points;

@@ -148,7 +148,7 @@ public class StageBenchmark {
 
     @Benchmark
     public Icp.Result icp() {
-        return new Icp(options.icpIterations(), Math.max(1.0, r)).register(w1, w2, RigidTransform.IDENTITY);
+        return new Icp(options.icpIterations()).register(w1, w2, RigidTransform.IDENTITY);
     }
 
     @Benchmark

@@ -37,6 +37,8 @@ public final class GridIndex {
     private final GridIndex coarse;
     /** See {@link #wider()}; null until a query needs it. */
     private volatile GridIndex wider;
+    /** See {@link #tree()}; null until ICP needs it. */
+    private volatile KdTree tree;
 
     /**
      * Fine cells kept in an array rather than a hash table, at most (256 KB):
@@ -403,8 +405,8 @@ public final class GridIndex {
 
     /**
      * An index of the same points with cells four times as wide, built when a
-     * ring search first needs it: a query far from every point (an ICP start
-     * that is still far off, say) then looks at a few wide cells instead of
+     * ring search first needs it: a query far from every point (a curve
+     * distance from a badly placed part, say) then looks at a few wide cells instead of
      * hundreds of fine ones. It may be built twice by two threads at once,
      * which costs only the time.
      */
@@ -415,6 +417,21 @@ public final class GridIndex {
             wider = w;
         }
         return w;
+    }
+
+    /**
+     * A 2-d tree over the same points, for ICP (see Icp), built when first
+     * asked for; like {@link #wider()} two threads may both build it. The
+     * grid's own queries do not use it: most of them are near a point, where
+     * a few cells answer faster than a descent of the tree.
+     */
+    KdTree tree() {
+        KdTree t = tree;
+        if (t == null) {
+            t = new KdTree(points);
+            tree = t;
+        }
+        return t;
     }
 
     /** Calls {@code action} with every point within {@code radius} of (qx, qy), inclusive. */

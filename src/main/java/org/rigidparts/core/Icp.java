@@ -8,22 +8,18 @@ package org.rigidparts.core;
  */
 public final class Icp {
     private final int maxIterations;
-    private final double cellSize;
     private final double trim;
 
-    /**
-     * @param maxIterations upper bound on association/fit rounds
-     * @param cellSize grid cell size for the nearest-neighbour index, about the point spacing
-     */
-    public Icp(int maxIterations, double cellSize) {
-        this(maxIterations, cellSize, 0.0);
+    /** @param maxIterations upper bound on association/fit rounds */
+    public Icp(int maxIterations) {
+        this(maxIterations, 0.0);
     }
 
     /**
      * @param trim share of the largest residuals, in [0, 0.5), left out of the
      *        reported errors (0 = the plain mean of eq. 3.3)
      */
-    public Icp(int maxIterations, double cellSize, double trim) {
+    public Icp(int maxIterations, double trim) {
         if (maxIterations < 1) {
             throw new IllegalArgumentException("maxIterations must be at least 1");
         }
@@ -31,7 +27,6 @@ public final class Icp {
             throw new IllegalArgumentException("trim must be in [0, 0.5): " + trim);
         }
         this.maxIterations = maxIterations;
-        this.cellSize = cellSize;
         this.trim = trim;
     }
 
@@ -79,11 +74,20 @@ public final class Icp {
 
     /** Registers src onto dst, both given whole, starting from {@code initial}. */
     public Result register(PointSet src, PointSet dst, RigidTransform initial) {
-        return register(src, dst, new GridIndex(dst, cellSize), initial);
+        return register(src, dst, new KdTree(dst), initial);
     }
 
     /** Registers src onto dst, reusing an index already built over dst. */
     public Result register(PointSet src, PointSet dst, GridIndex dstIndex, RigidTransform initial) {
+        return register(src, dst, dstIndex.tree(), initial);
+    }
+
+    /**
+     * Registers src onto dst, reusing a tree already built over dst. ICP asks
+     * only for nearest points however far, which a tree answers at a cost
+     * that does not grow with the distance, unlike a grid's ring search.
+     */
+    public Result register(PointSet src, PointSet dst, KdTree dstIndex, RigidTransform initial) {
         int n = src.size();
         if (n == 0 || dst.size() == 0) {
             return new Result(initial, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, 0);
@@ -95,13 +99,13 @@ public final class Icp {
         int[] match = new int[n];
         RigidTransform current = initial;
         RigidTransform best = initial;
-        double bestError = forward(src, dstIndex, current, match);
+        double bestError = forward(src, dstIndex, current, null, match);
         int it = 0;
         while (it < maxIterations) {
             it++;
             RigidTransform next = Procrustes.fit(src, identity, dst, match, n);
             int[] nextMatch = new int[n];
-            double err = forward(src, dstIndex, next, nextMatch);
+            double err = forward(src, dstIndex, next, match, nextMatch);
             if (!(err < bestError * (1 - 1e-9))) {
                 break; // no further gain: the association is stable
             }
@@ -110,19 +114,24 @@ public final class Icp {
             current = next;
             match = nextMatch;
         }
-        double forward = trim > 0 ? trimmedForward(src, dstIndex, best) : bestError;
+        // match is the association under best: the trimmed error needs no queries of its own
+        double forward = trim > 0 ? trimmedForward(src, dst, best, match) : bestError;
         double backward = backward(src, dst, best);
         return new Result(best, forward, backward, it);
     }
 
-    /** Mean squared nearest-neighbour distance of T(src) to dst; fills match. */
-    private static double forward(PointSet src, GridIndex dstIndex, RigidTransform t, int[] match) {
+    /**
+     * Mean squared nearest-neighbour distance of T(src) to dst; fills match.
+     * Last round's match, when given, is where each query starts looking:
+     * after a small step of the transform it is at or next to the answer.
+     */
+    private static double forward(PointSet src, KdTree dstIndex, RigidTransform t, int[] guess, int[] match) {
         PointSet dst = dstIndex.points();
         double sum = 0;
         for (int i = 0; i < src.size(); i++) {
             double x = t.applyX(src.x(i), src.y(i));
             double y = t.applyY(src.x(i), src.y(i));
-            int j = dstIndex.nearest(x, y);
+            int j = dstIndex.nearestFrom(x, y, guess == null ? -1 : guess[i]);
             match[i] = j;
             double dx = dst.x(j) - x, dy = dst.y(j) - y;
             sum += dx * dx + dy * dy;
@@ -130,13 +139,12 @@ public final class Icp {
         return sum / src.size();
     }
 
-    private double trimmedForward(PointSet src, GridIndex dstIndex, RigidTransform t) {
-        PointSet dst = dstIndex.points();
+    private double trimmedForward(PointSet src, PointSet dst, RigidTransform t, int[] match) {
         double[] d2 = new double[src.size()];
         for (int i = 0; i < src.size(); i++) {
             double x = t.applyX(src.x(i), src.y(i));
             double y = t.applyY(src.x(i), src.y(i));
-            int j = dstIndex.nearest(x, y);
+            int j = match[i];
             d2[i] = (dst.x(j) - x) * (dst.x(j) - x) + (dst.y(j) - y) * (dst.y(j) - y);
         }
         return trimmedMean(d2);
@@ -144,10 +152,11 @@ public final class Icp {
 
     private double backward(PointSet src, PointSet dst, RigidTransform t) {
         PointSet moved = src.transformed(t);
-        GridIndex movedIndex = new GridIndex(moved, cellSize);
+        // only unbounded queries: a tree alone answers them, no grid needed
+        KdTree movedIndex = new KdTree(moved);
         double[] d2 = new double[dst.size()];
         for (int j = 0; j < dst.size(); j++) {
-            int i = movedIndex.nearest(dst.x(j), dst.y(j));
+            int i = movedIndex.nearest(dst.x(j), dst.y(j), -1, Double.POSITIVE_INFINITY);
             double dx = moved.x(i) - dst.x(j), dy = moved.y(i) - dst.y(j);
             d2[j] = dx * dx + dy * dy;
         }

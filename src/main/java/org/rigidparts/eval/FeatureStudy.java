@@ -80,7 +80,7 @@ public final class FeatureStudy {
             l2[i] = truth.label(2, i);
         }
         double r = prep.resolution();
-        TruthMotions motions = TruthMotions.fit(pose1, l1, pose2, l2, r);
+        TruthMotions motions = TruthMotions.fit(pose1, l1, pose2, l2);
         int right = 0;
         for (int k = 0; k < cs.size(); k++) {
             int a = prep.inputIndex(1, cs.source(k)), b = prep.inputIndex(2, cs.target(k));

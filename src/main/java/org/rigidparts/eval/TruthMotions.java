@@ -21,13 +21,13 @@ public final class TruthMotions {
     /**
      * @param labels1 true label of each point of {@code pose1}
      */
-    public static TruthMotions fit(PointSet pose1, int[] labels1, PointSet pose2, int[] labels2, double resolution) {
+    public static TruthMotions fit(PointSet pose1, int[] labels1, PointSet pose2, int[] labels2) {
         int max = 0;
         for (int l : labels1) {
             max = Math.max(max, l);
         }
         RigidTransform[] m = new RigidTransform[max + 1];
-        Icp icp = new Icp(50, Math.max(1.0, resolution), 0.1);
+        Icp icp = new Icp(50, 0.1);
         for (int part = 1; part <= max; part++) {
             int[] a = IntList.indicesOf(labels1, part), b = IntList.indicesOf(labels2, part);
             if (a.length < 3 || b.length < 3) {

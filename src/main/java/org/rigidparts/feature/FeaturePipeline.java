@@ -91,7 +91,7 @@ public final class FeaturePipeline {
             }
             joints = refined.joints;
         } else {
-            Icp icp = new Icp(options.icpIterations(), Math.max(1.0, r), options.matchTrim());
+            Icp icp = new Icp(options.icpIterations(), options.matchTrim());
             motions = new RigidTransform[detected.size() + 1];
             for (DetectedPart p : detected) {
                 PointSet a = o1.subset(p.members1), b = o2.subset(p.members2);
@@ -726,7 +726,7 @@ public final class FeaturePipeline {
             double r, double tau) {
         double adjacency = 2 * options.growRadius(r);
         PieceSplits splits = new PieceSplits(o1, o2, tau, CURVE_REACH * r, adjacency, options.minPartPoints(o1.size()),
-                new Icp(options.icpIterations(), Math.max(1.0, r), options.matchTrim()));
+                new Icp(options.icpIterations(), options.matchTrim()));
         return inRounds(found, PIECE_ROUNDS, PIECE_PROPOSALS,
                 best -> splits.propose(best.result.labels1, best.result.labels2, best.result.motions),
                 (best, prop) -> withPieces(o1, best, prop, adjacency));

@@ -403,7 +403,7 @@ final class LrpRansac {
         }
         int[] cluster = overlapSource(src, dst, r);
         if (cluster.length >= 3) {
-            Icp.Result icp = new Icp(30, Math.max(1.0, resolution)).register(src.points.subset(cluster), dst.points,
+            Icp.Result icp = new Icp(30).register(src.points.subset(cluster), dst.points,
                     dst.index, r);
             if (score(src, dst, icp.transform()) >= cluster.length) {
                 r = icp.transform();

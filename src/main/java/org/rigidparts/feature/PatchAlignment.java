@@ -87,7 +87,7 @@ final class PatchAlignment {
             order[k] = k;
         }
         Arrays.sort(order, (a, b) -> Double.compare(cost[a], cost[b]));
-        Icp icp = new Icp(10, Math.max(1.0, tau));
+        Icp icp = new Icp(10);
         List<RigidTransform> out = new ArrayList<>();
         for (int k = 0; k < slots && out.size() < KEPT; k++) {
             int slot = order[k];

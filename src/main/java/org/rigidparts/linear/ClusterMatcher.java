@@ -1,6 +1,7 @@
 package org.rigidparts.linear;
 
 import org.rigidparts.core.Icp;
+import org.rigidparts.core.KdTree;
 import org.rigidparts.core.Moments;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.RigidTransform;
@@ -46,12 +47,13 @@ final class ClusterMatcher {
         Moments mb = Moments.of(pb);
         double turn = mb.orientation() - ma.orientation();
         Icp.Result best = null;
+        KdTree tree = new KdTree(pb); // both directions register onto the same points
         for (int flip = 0; flip < 2; flip++) {
             double angle = turn + flip * Math.PI;
             RigidTransform rot = RigidTransform.rotationAbout(angle, ma.centroidX(), ma.centroidY());
             RigidTransform init = new RigidTransform(angle,
                     rot.tx() + mb.centroidX() - ma.centroidX(), rot.ty() + mb.centroidY() - ma.centroidY());
-            Icp.Result r = icp.register(pa, pb, init);
+            Icp.Result r = icp.register(pa, pb, tree, init);
             if (best == null || r.symmetricError() < best.symmetricError()) {
                 best = r;
             }

@@ -58,7 +58,7 @@ public final class LinearPipeline {
         double r = prepared.resolution();
         PointSet o1 = prepared.object(1);
         PointSet o2 = prepared.object(2);
-        Icp icp = new Icp(options.icpIterations(), Math.max(1.0, r), options.matchTrim());
+        Icp icp = new Icp(options.icpIterations(), options.matchTrim());
         ClusterMatcher matcher = new ClusterMatcher(o1, o2, icp, options.matchThreshold(r));
 
         timer.begin("Cluster tree", 0.1);

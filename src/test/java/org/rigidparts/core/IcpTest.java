@@ -28,7 +28,7 @@ class IcpTest {
         RigidTransform truth = RigidTransform.rotationAbout(Math.toRadians(8), 200, 150)
                 .after(new RigidTransform(0, 0, 0));
         PointSet b = a.transformed(new RigidTransform(truth.angle(), truth.tx() + 4, truth.ty() - 3));
-        Icp.Result r = new Icp(100, 3).register(a, b, RigidTransform.IDENTITY);
+        Icp.Result r = new Icp(100).register(a, b, RigidTransform.IDENTITY);
         assertEquals(8, r.transform().angleDegrees(), 0.25);
         assertTrue(r.symmetricError() < 0.1, "error " + r.symmetricError());
     }
@@ -41,8 +41,8 @@ class IcpTest {
             y[i] += 300; // five points that moved with some other part
         }
         PointSet b = new PointSet(x, y);
-        double plain = new Icp(20, 3).register(a, b, RigidTransform.IDENTITY).symmetricError();
-        double trimmed = new Icp(20, 3, 0.1).register(a, b, RigidTransform.IDENTITY).symmetricError();
+        double plain = new Icp(20).register(a, b, RigidTransform.IDENTITY).symmetricError();
+        double trimmed = new Icp(20, 0.1).register(a, b, RigidTransform.IDENTITY).symmetricError();
         assertTrue(plain > 1000, "plain " + plain);
         assertTrue(trimmed < 1, "trimmed " + trimmed);
     }

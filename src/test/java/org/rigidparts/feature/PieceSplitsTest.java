@@ -55,7 +55,7 @@ class PieceSplitsTest {
         java.util.Arrays.fill(one, 1);
         RigidTransform[] merged = {null, RigidTransform.IDENTITY};
         double tau = 2.0;
-        PieceSplits splits = new PieceSplits(p1, p2, tau, 3.0, 4.0, 20, new Icp(50, 1.0));
+        PieceSplits splits = new PieceSplits(p1, p2, tau, 3.0, 4.0, 20, new Icp(50));
 
         List<PieceSplits.Proposal> props = splits.propose(one, one, merged);
 
@@ -86,7 +86,7 @@ class PieceSplitsTest {
         PointSet p2 = p1.transformed(RigidTransform.rotationAbout(Math.toRadians(20), 6, 0));
         int[] one = new int[n[0]];
         java.util.Arrays.fill(one, 1);
-        PieceSplits splits = new PieceSplits(p1, p2, 2.0, 3.0, 4.0, 20, new Icp(50, 1.0));
+        PieceSplits splits = new PieceSplits(p1, p2, 2.0, 3.0, 4.0, 20, new Icp(50));
         assertTrue(splits.propose(one, one, new RigidTransform[] {null, RigidTransform.IDENTITY}).isEmpty());
     }
 }

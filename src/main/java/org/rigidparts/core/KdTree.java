@@ -1,0 +1,180 @@
+package org.rigidparts.core;
+
+/**
+ * A 2-d tree over a point set for nearest-point queries whose answer may lie
+ * far away. A grid's ring search looks at every cell up to the answer's
+ * distance, so its cost grows with the square of that distance; the tree's
+ * grows with the logarithm of the points. ICP asks exactly such queries
+ * while a cluster is still far from its match.
+ *
+ * <p>Each node splits its points at the median of the coordinate they spread
+ * most along; a leaf holds at most {@link #LEAF} points, whose coordinates lie
+ * side by side in memory. The answer is exact and, like {@link GridIndex}'s,
+ * goes to the lower index among points at the same distance.
+ */
+public final class KdTree {
+    /** Most points in a leaf: below 4 the descent costs more than the scan saves. */
+    static final int LEAF = 8;
+
+    private final PointSet points;
+    /** Coordinates and point index of each slot; a leaf's points are one span of slots. */
+    private final double[] slotX;
+    private final double[] slotY;
+    private final int[] slotId;
+    /** Per node: first and one-past-last slot, split axis (0 = x, 1 = y, -1 = leaf), split value, right child. */
+    private final int[] lo;
+    private final int[] hi;
+    private final byte[] axis;
+    private final double[] split;
+    private final int[] right;
+    private int nodes;
+
+    public KdTree(PointSet points) {
+        this.points = points;
+        int n = points.size();
+        slotX = new double[n];
+        slotY = new double[n];
+        slotId = new int[n];
+        for (int i = 0; i < n; i++) {
+            slotId[i] = i;
+            slotX[i] = points.x(i);
+            slotY[i] = points.y(i);
+        }
+        // a tree with leaves of at least LEAF / 2 points has fewer than 4n / LEAF + 1 nodes
+        int capacity = Math.max(1, 4 * n / LEAF + 2);
+        lo = new int[capacity];
+        hi = new int[capacity];
+        axis = new byte[capacity];
+        split = new double[capacity];
+        right = new int[capacity];
+        if (n > 0) {
+            build(0, n);
+        }
+    }
+
+    /** Builds the subtree of slots [from, to) in preorder and returns its node. */
+    private int build(int from, int to) {
+        int node = nodes++;
+        lo[node] = from;
+        hi[node] = to;
+        if (to - from <= LEAF) {
+            axis[node] = -1;
+            return node;
+        }
+        double minX = Double.POSITIVE_INFINITY, maxX = Double.NEGATIVE_INFINITY;
+        double minY = Double.POSITIVE_INFINITY, maxY = Double.NEGATIVE_INFINITY;
+        for (int s = from; s < to; s++) {
+            minX = Math.min(minX, slotX[s]);
+            maxX = Math.max(maxX, slotX[s]);
+            minY = Math.min(minY, slotY[s]);
+            maxY = Math.max(maxY, slotY[s]);
+        }
+        boolean alongX = maxX - minX >= maxY - minY;
+        int mid = (from + to) >>> 1;
+        select(from, to - 1, mid, alongX);
+        axis[node] = (byte) (alongX ? 0 : 1);
+        split[node] = alongX ? slotX[mid] : slotY[mid];
+        build(from, mid); // the left child is node + 1
+        right[node] = build(mid, to);
+        return node;
+    }
+
+    /** Reorders slots [a, b] so that slot k holds the value it would hold sorted, smaller ones before it. */
+    private void select(int a, int b, int k, boolean alongX) {
+        double[] key = alongX ? slotX : slotY;
+        while (b > a) {
+            double pivot = key[(a + b) >>> 1];
+            int i = a, j = b;
+            while (i <= j) {
+                while (key[i] < pivot) {
+                    i++;
+                }
+                while (key[j] > pivot) {
+                    j--;
+                }
+                if (i <= j) {
+                    swap(i++, j--);
+                }
+            }
+            if (k <= j) {
+                b = j;
+            } else if (k >= i) {
+                a = i;
+            } else {
+                return;
+            }
+        }
+    }
+
+    private void swap(int i, int j) {
+        double x = slotX[i], y = slotY[i];
+        int id = slotId[i];
+        slotX[i] = slotX[j];
+        slotY[i] = slotY[j];
+        slotId[i] = slotId[j];
+        slotX[j] = x;
+        slotY[j] = y;
+        slotId[j] = id;
+    }
+
+    /**
+     * The nearest point to (qx, qy) other than {@code exclude} within
+     * {@code maxDistance} (inclusive; infinity for no bound), or -1 when none
+     * is.
+     */
+    public int nearest(double qx, double qy, int exclude, double maxDistance) {
+        if (nodes == 0) {
+            return -1;
+        }
+        return search(0, qx, qy, exclude, -1, maxDistance * maxDistance);
+    }
+
+    /**
+     * The nearest point to (qx, qy), the same answer as without a guess;
+     * {@code guess}, a point that is likely near (last round's match in
+     * ICP, say), or -1, only lets the search skip branches sooner.
+     */
+    public int nearestFrom(double qx, double qy, int guess) {
+        if (nodes == 0) {
+            return -1;
+        }
+        return search(0, qx, qy, -1, guess, Double.POSITIVE_INFINITY);
+    }
+
+    private int search(int node, double qx, double qy, int exclude, int best, double limit2) {
+        if (axis[node] < 0) {
+            double bestD2 = best >= 0 ? d2(best, qx, qy) : limit2;
+            for (int s = lo[node], end = hi[node]; s < end; s++) {
+                double dx = slotX[s] - qx, dy = slotY[s] - qy;
+                double d2 = dx * dx + dy * dy;
+                if (d2 <= bestD2) {
+                    int id = slotId[s];
+                    if (id != exclude && (d2 < bestD2 || best < 0 || id < best)) {
+                        bestD2 = d2;
+                        best = id;
+                    }
+                }
+            }
+            return best;
+        }
+        double diff = (axis[node] == 0 ? qx : qy) - split[node];
+        int near = diff <= 0 ? node + 1 : right[node];
+        int far = diff <= 0 ? right[node] : node + 1;
+        best = search(near, qx, qy, exclude, best, limit2);
+        // every point on the far side is at least |diff| away; equal distances may still win a tie
+        if (diff * diff <= (best >= 0 ? d2(best, qx, qy) : limit2)) {
+            best = search(far, qx, qy, exclude, best, limit2);
+        }
+        return best;
+    }
+
+    /** The points the tree was built over. */
+    public PointSet points() {
+        return points;
+    }
+
+    private double d2(int i, double qx, double qy) {
+        double dx = points.x(i) - qx, dy = points.y(i) - qy;
+        return dx * dx + dy * dy;
+    }
+}
