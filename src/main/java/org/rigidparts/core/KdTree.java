@@ -126,7 +126,9 @@ public final class KdTree {
         if (nodes == 0) {
             return -1;
         }
-        return search(0, qx, qy, exclude, -1, maxDistance * maxDistance);
+        Query q = new Query(qx, qy, exclude, -1, maxDistance * maxDistance);
+        search(0, q);
+        return q.best;
     }
 
     /**
@@ -138,34 +140,60 @@ public final class KdTree {
         if (nodes == 0) {
             return -1;
         }
-        return search(0, qx, qy, -1, guess, Double.POSITIVE_INFINITY);
+        double bound = Double.POSITIVE_INFINITY;
+        if (guess >= 0) {
+            double dx = points.x(guess) - qx, dy = points.y(guess) - qy;
+            bound = dx * dx + dy * dy;
+        }
+        Query q = new Query(qx, qy, -1, guess, bound);
+        search(0, q);
+        return q.best;
     }
 
-    private int search(int node, double qx, double qy, int exclude, int best, double limit2) {
-        if (axis[node] < 0) {
-            double bestD2 = best >= 0 ? d2(best, qx, qy) : limit2;
-            for (int s = lo[node], end = hi[node]; s < end; s++) {
-                double dx = slotX[s] - qx, dy = slotY[s] - qy;
-                double d2 = dx * dx + dy * dy;
-                if (d2 <= bestD2) {
-                    int id = slotId[s];
-                    if (id != exclude && (d2 < bestD2 || best < 0 || id < best)) {
-                        bestD2 = d2;
-                        best = id;
-                    }
+    /** One query's place and best answer so far (-1 with the bound as its squared distance). */
+    private static final class Query {
+        final double x;
+        final double y;
+        final int exclude;
+        int best;
+        double bestD2;
+
+        Query(double x, double y, int exclude, int best, double bestD2) {
+            this.x = x;
+            this.y = y;
+            this.exclude = exclude;
+            this.best = best;
+            this.bestD2 = bestD2;
+        }
+    }
+
+    private void search(int node, Query q) {
+        while (axis[node] >= 0) {
+            double diff = (axis[node] == 0 ? q.x : q.y) - split[node];
+            int near = diff <= 0 ? node + 1 : right[node];
+            int far = diff <= 0 ? right[node] : node + 1;
+            search(near, q);
+            // every point on the far side is at least |diff| away; equal distances may still win a tie
+            if (!(diff * diff <= q.bestD2)) {
+                return;
+            }
+            node = far;
+        }
+        double bestD2 = q.bestD2, qx = q.x, qy = q.y;
+        int best = q.best;
+        for (int s = lo[node], end = hi[node]; s < end; s++) {
+            double dx = slotX[s] - qx, dy = slotY[s] - qy;
+            double d2 = dx * dx + dy * dy;
+            if (d2 <= bestD2) {
+                int id = slotId[s];
+                if (id != q.exclude && (d2 < bestD2 || best < 0 || id < best)) {
+                    bestD2 = d2;
+                    best = id;
                 }
             }
-            return best;
         }
-        double diff = (axis[node] == 0 ? qx : qy) - split[node];
-        int near = diff <= 0 ? node + 1 : right[node];
-        int far = diff <= 0 ? right[node] : node + 1;
-        best = search(near, qx, qy, exclude, best, limit2);
-        // every point on the far side is at least |diff| away; equal distances may still win a tie
-        if (diff * diff <= (best >= 0 ? d2(best, qx, qy) : limit2)) {
-            best = search(far, qx, qy, exclude, best, limit2);
-        }
-        return best;
+        q.best = best;
+        q.bestD2 = bestD2;
     }
 
     /** The points the tree was built over. */
@@ -173,8 +201,4 @@ public final class KdTree {
         return points;
     }
 
-    private double d2(int i, double qx, double qy) {
-        double dx = points.x(i) - qx, dy = points.y(i) - qy;
-        return dx * dx + dy * dy;
-    }
 }
