@@ -20,17 +20,22 @@ class KdTreeTest {
         return best;
     }
 
+    /** n points at integer places in [0, width) x [0, height): many share a place. */
+    private static PointSet integerPoints(Random r, int n, int width, int height) {
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            x[i] = r.nextInt(width);
+            y[i] = r.nextInt(height);
+        }
+        return new PointSet(x, y);
+    }
+
     @Test
     void nearestIsTheLowestIndexAmongTiesOnIntegerPoints() {
         // integer points on a small grid of values, with duplicates: many queries meet ties
         Random r = new Random(3);
         int n = 700;
-        double[] x = new double[n], y = new double[n];
-        for (int i = 0; i < n; i++) {
-            x[i] = r.nextInt(40);
-            y[i] = r.nextInt(25);
-        }
-        PointSet p = new PointSet(x, y);
+        PointSet p = integerPoints(r, n, 40, 25);
         KdTree tree = new KdTree(p);
         for (int t = 0; t < 2000; t++) {
             double qx = r.nextInt(60) - 10, qy = r.nextInt(45) - 10;
@@ -79,12 +84,7 @@ class KdTreeTest {
     void aGuessNeverChangesTheAnswer() {
         Random r = new Random(11);
         int n = 500;
-        double[] x = new double[n], y = new double[n];
-        for (int i = 0; i < n; i++) {
-            x[i] = r.nextInt(30);
-            y[i] = r.nextInt(30);
-        }
-        PointSet p = new PointSet(x, y);
+        PointSet p = integerPoints(r, n, 30, 30);
         KdTree tree = new KdTree(p);
         for (int t = 0; t < 2000; t++) {
             double qx = r.nextDouble() * 40 - 5, qy = r.nextDouble() * 40 - 5;
