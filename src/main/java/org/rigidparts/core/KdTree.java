@@ -13,7 +13,7 @@ package org.rigidparts.core;
  * goes to the lower index among points at the same distance.
  */
 public final class KdTree {
-    /** Most points in a leaf: below 4 the descent costs more than the scan saves. */
+    /** Most points in a leaf: 4 made the linear pipeline slower on puppet-arms-dense, 6 to 16 alike. */
     static final int LEAF = 8;
 
     private final PointSet points;
