@@ -96,7 +96,7 @@ final class IterativeSegmentation {
     }
 
     List<DetectedPart> run() {
-        Random rng = new Random(options.seed());
+        CountingRandom rng = new CountingRandom(options.seed());
         for (int restart = 0; restart <= MAX_RESTARTS; restart++) {
             DetectedPart lrp = restart == 0 && seedMembers != null
                     ? addPart(seedMembers[0], seedMembers[1], seedMotion, 0, null)
@@ -129,14 +129,14 @@ final class IterativeSegmentation {
     }
 
     /** Thesis 4.2.4-4.2.5: reciprocal feature matches among the unassigned points, then RANSAC. */
-    private DetectedPart largestRigidPart(Random rng, boolean first) {
+    private DetectedPart largestRigidPart(CountingRandom rng, boolean first) {
         timer.begin("Matching", 0.3);
         int[] cand1 = unassignedInClusters(o1, labels1, minPart1);
         int[] cand2 = unassignedInClusters(o2, labels2, minPart2);
         if (cand1.length < minPart1 || cand2.length < minPart2) {
             return null;
         }
-        Search search = first && shared.first != null ? shared.first : search(cand1, cand2, rng, first);
+        Search search = first && shared.first != null ? shared.first : remembered(cand1, cand2, rng, first);
         if (first && shared.first == null) {
             shared.first = search; // set by the first run only; the runs from runners-up read it
         }
@@ -187,6 +187,98 @@ final class IterativeSegmentation {
         /** The distances of every histogram pair, made at the first matching; null when too large. */
         DistanceTable distances;
         boolean distancesTried;
+        /** Every search made so far, by its inputs; runs side by side share it. */
+        final java.util.concurrent.ConcurrentHashMap<SearchKey, Remembered> searches =
+                new java.util.concurrent.ConcurrentHashMap<>();
+    }
+
+    /**
+     * The search on these candidates, from the memo when a run of this pair
+     * made it before from the same state of its random numbers: the runs
+     * from runners-up, the reseeding and the second searches repeat many of
+     * one another's searches. The generator is then moved on by as many
+     * draws as the search took, so every result is the same as without the
+     * memo.
+     */
+    private Search remembered(int[] cand1, int[] cand2, CountingRandom rng, boolean first) {
+        SearchKey key = new SearchKey(cand1, cand2, rng.draws());
+        Remembered known = shared.searches.get(key);
+        if (known != null) {
+            rng.skip(known.draws);
+            return known.search;
+        }
+        long before = rng.draws();
+        Search search = search(cand1, cand2, rng, first);
+        shared.searches.putIfAbsent(key, new Remembered(search, rng.draws() - before));
+        return search;
+    }
+
+    /** A search's inputs: the candidates and how many draws the run's generator had made. */
+    private static final class SearchKey {
+        private final int[] cand1;
+        private final int[] cand2;
+        private final long draws;
+        private final int hash;
+
+        SearchKey(int[] cand1, int[] cand2, long draws) {
+            this.cand1 = cand1;
+            this.cand2 = cand2;
+            this.draws = draws;
+            this.hash = 31 * (31 * java.util.Arrays.hashCode(cand1) + java.util.Arrays.hashCode(cand2))
+                    + Long.hashCode(draws);
+        }
+
+        @Override
+        public int hashCode() {
+            return hash;
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            if (!(o instanceof SearchKey)) {
+                return false;
+            }
+            SearchKey k = (SearchKey) o;
+            return draws == k.draws && java.util.Arrays.equals(cand1, k.cand1)
+                    && java.util.Arrays.equals(cand2, k.cand2);
+        }
+    }
+
+    private static final class Remembered {
+        final Search search;
+        final long draws;
+
+        Remembered(Search search, long draws) {
+            this.search = search;
+            this.draws = draws;
+        }
+    }
+
+    /** A generator that counts its draws, so that a remembered search can move it on by as many. */
+    static final class CountingRandom extends Random {
+        private static final long serialVersionUID = 1L;
+        private long draws;
+
+        CountingRandom(long seed) {
+            super(seed);
+        }
+
+        @Override
+        protected int next(int bits) {
+            draws++;
+            return super.next(bits);
+        }
+
+        long draws() {
+            return draws;
+        }
+
+        /** Moves on as if {@code n} more draws had been made. */
+        void skip(long n) {
+            for (long i = 0; i < n; i++) {
+                next(32);
+            }
+        }
     }
 
     private Search search(int[] cand1, int[] cand2, Random rng, boolean first) {
