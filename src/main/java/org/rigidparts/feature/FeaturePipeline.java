@@ -60,15 +60,14 @@ public final class FeaturePipeline {
         if (options.refine() && !detected.isEmpty()) {
             double tau = residualThreshold(o1, o2, r);
             GlobalRefinement g = refinement(o1, o2, options, r, tau);
-            refined = searched(g, o1, o2, d1, d2, detected, labels1, labels2, options, r, scale, tau, timer, shared);
-            // A part that no joint links to the rest is most often a limb attached in the wrong place:
-            // the discovery grows its clusters in pose 1, and where limbs overlap there, one cluster
-            // holds several of them, while pose 2 may show them apart. So such a result is weighed
-            // against the whole search run from pose 2 to pose 1.
-            if (refined.result.unlinked > 0) {
-                Refined other = reversed(g, o1, o2, d1, d2, options, r, scale, timer);
-                if (other != null && other.result.energy < refined.result.energy) {
-                    refined = other;
+            refined = bothWays(g, o1, o2, d1, d2, detected, labels1, labels2, options, r, scale, tau, timer, shared);
+            // The same search once more with hidden points charged less, judged at that charge: a
+            // cheap hidden point misleads the search's own choices but judges finished results better.
+            if (LENIENT_HIDDEN != g.hiddenCharge()) {
+                Refined lenient = bothWays(g.withHiddenCharge(LENIENT_HIDDEN), o1, o2, d1, d2, detected, labels1,
+                        labels2, options, r, scale, tau, timer, shared);
+                if (lenient.result.energyAt(LENIENT_HIDDEN) < refined.result.energyAt(LENIENT_HIDDEN)) {
+                    refined = lenient;
                 }
             }
             timer.begin("Refining motions", 0.95);
@@ -112,6 +111,43 @@ public final class FeaturePipeline {
                 refined != null ? refined.result.explained : Double.NaN, refined != null ? refined.result.unlinked : 0);
         progress.progress("Done", 1.0);
         return new FeatureResult(s, prep, diagnostics);
+    }
+
+    /**
+     * The hidden-point charge of the second search and of the final choice
+     * between the two searches (GlobalRefinement.HIDDEN steers the first).
+     * Where contact hides a stretch of hull in one pose, the true motions
+     * leave those points hidden, and at 0.9 a wrong segmentation that carries
+     * them onto some other curve is often cheaper: of the 12 benchmark pairs
+     * that were wrong, the refined ground truth was cheaper than the result
+     * in 4 at 0.9 and in 9 at 0.5. Steering the whole search with the lower
+     * charge, though, lets wrong motions explain points as hidden along the
+     * way (77 of 90, four animal and star pairs lost). So both searches run,
+     * and the one cheaper at this charge is kept: 80 of 90 at 0.5, against
+     * 79 at 0.6 and 77 at 0.4 (docs/benchmarks.md).
+     */
+    static final double LENIENT_HIDDEN = 0.5;
+
+    /**
+     * The search from the first run's detection, and where a part that no
+     * joint links to the rest is left, the whole search from pose 2 too.
+     */
+    private static Refined bothWays(GlobalRefinement g, PointSet o1, PointSet o2, Descriptors d1, Descriptors d2,
+            List<DetectedPart> detected, int[] labels1, int[] labels2, SegmentationOptions options, double r,
+            double scale, double tau, StageTimer timer, IterativeSegmentation.Shared shared) {
+        Refined refined = searched(g, o1, o2, d1, d2, detected, labels1, labels2, options, r, scale, tau, timer,
+                shared);
+        // A part that no joint links to the rest is most often a limb attached in the wrong place:
+        // the discovery grows its clusters in pose 1, and where limbs overlap there, one cluster
+        // holds several of them, while pose 2 may show them apart. So such a result is weighed
+        // against the whole search run from pose 2 to pose 1.
+        if (refined.result.unlinked > 0) {
+            Refined other = reversed(g, o1, o2, d1, d2, options, r, scale, timer);
+            if (other != null && other.result.energy < refined.result.energy) {
+                refined = other;
+            }
+        }
+        return refined;
     }
 
     /**
@@ -184,7 +220,7 @@ public final class FeaturePipeline {
             return null;
         }
         double tau = residualThreshold(o2, o1, r);
-        GlobalRefinement back = refinement(o2, o1, options, r, tau);
+        GlobalRefinement back = refinement(o2, o1, options, r, tau).withHiddenCharge(g.hiddenCharge());
         Refined found = searched(back, o2, o1, d2, d1, detected, seg.labels(1), seg.labels(2), options, r, scale,
                 tau, timer, shared);
         RigidTransform[] motions = new RigidTransform[found.result.motions.length];

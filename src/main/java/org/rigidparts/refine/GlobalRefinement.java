@@ -47,10 +47,13 @@ public final class GlobalRefinement {
      * another part's, rather than wrong. The labelling still charges it a
      * whole point. On the benchmark (docs/benchmarks.md) charges from 0.6 to
      * 0.9 put the same number of pairs right; 0.9 is the one that lost none
-     * that were right without it.
+     * that were right without it. This is the default; the feature
+     * pipeline runs a second search at a lower charge (see
+     * {@link #withHiddenCharge}).
      */
     static final double HIDDEN = 0.9;
 
+    private final double hiddenCharge;
     private final PointSet[] poses;
     private final CurveDistance[] curves;
     private final Silhouette[] silhouettes;
@@ -98,6 +101,36 @@ public final class GlobalRefinement {
         this.smoothing = smoothing;
         this.mergeCost = mergeCost;
         this.minPart = new int[] {minPart1, minPart2};
+        this.hiddenCharge = HIDDEN;
+    }
+
+    private GlobalRefinement(GlobalRefinement g, double hiddenCharge) {
+        this.hiddenCharge = hiddenCharge;
+        this.poses = g.poses;
+        this.curves = g.curves;
+        this.silhouettes = g.silhouettes;
+        this.neighbours = g.neighbours;
+        this.opposite = g.opposite;
+        this.thickness = g.thickness;
+        this.tau = g.tau;
+        this.smoothing = g.smoothing;
+        this.mergeCost = g.mergeCost;
+        this.minPart = g.minPart;
+        this.reach = g.reach;
+        this.linkRadius = g.linkRadius;
+    }
+
+    /**
+     * The same refinement (it shares every structure with this one) whose
+     * energy charges {@code charge} of a point for a hidden point instead.
+     */
+    public GlobalRefinement withHiddenCharge(double charge) {
+        return new GlobalRefinement(this, charge);
+    }
+
+    /** What the energy charges for a hidden point, in points. */
+    public double hiddenCharge() {
+        return hiddenCharge;
     }
 
     /** What the refinement ends with. Labels are 1..parts; motions and residuals are indexed by label. */
@@ -113,7 +146,7 @@ public final class GlobalRefinement {
         public final int[] mapping;
         /**
          * What the segmentation costs: every point's cost under its own part,
-         * (HIDDEN for a point its motion carries inside the other pose's
+         * (the hidden charge for a point its motion carries inside the other pose's
          * silhouette), the share BOUNDARY_WEIGHT of the smoothing term, and
          * the merge cost for every part. Lower is better; it compares
          * segmentations of the same pair.
@@ -124,9 +157,15 @@ public final class GlobalRefinement {
          * for an articulated object whose parts all hang together.
          */
         public final int unlinked;
+        /** Points that no curve explains but that their part's motion carries inside the other silhouette. */
+        public final int hidden;
+        /** What the energy charged for each of them. */
+        private final double hiddenCharge;
 
         Result(int[] labels1, int[] labels2, RigidTransform[] motions, double[] residuals, double explained,
-                int[] mapping, double energy, int unlinked) {
+                int[] mapping, double energy, int unlinked, int hidden, double hiddenCharge) {
+            this.hidden = hidden;
+            this.hiddenCharge = hiddenCharge;
             this.energy = energy;
             this.unlinked = unlinked;
             this.labels1 = labels1;
@@ -139,6 +178,11 @@ public final class GlobalRefinement {
 
         public int partCount() {
             return motions.length - 1;
+        }
+
+        /** The energy had each hidden point been charged {@code charge} of a point. */
+        public double energyAt(double charge) {
+            return energy + (charge - hiddenCharge) * hidden;
         }
     }
 
@@ -197,7 +241,7 @@ public final class GlobalRefinement {
             givenMapping[k] = r.mapping[k];
         }
         return new Result(r.labels1, r.labels2, r.motions, r.residuals, r.explained, givenMapping, r.energy,
-                r.unlinked);
+                r.unlinked, r.hidden, hiddenCharge);
     }
 
     /**
@@ -669,7 +713,7 @@ public final class GlobalRefinement {
         RigidTransform[] motions = new RigidTransform[count + 1];
         double[] sum = new double[count + 1];
         int[] points = new int[count + 1];
-        int explained = 0, total = 0;
+        int explained = 0, total = 0, hidden = 0;
         double energy = 0;
         int stride = parts + 1;
         int[][] out = new int[2][];
@@ -684,7 +728,12 @@ public final class GlobalRefinement {
                 if (c >= 1) {
                     RigidTransform m = pose == 0 ? t[k] : t[k].inverse();
                     double x = poses[pose].x(i), y = poses[pose].y(i);
-                    energy += silhouettes[1 - pose].encloses(m.applyX(x, y), m.applyY(x, y)) ? HIDDEN : 1;
+                    if (silhouettes[1 - pose].encloses(m.applyX(x, y), m.applyY(x, y))) {
+                        hidden++;
+                        energy += hiddenCharge;
+                    } else {
+                        energy += 1;
+                    }
                 } else {
                     energy += c;
                 }
@@ -708,7 +757,7 @@ public final class GlobalRefinement {
         int unlinked = unlinkedSets(labels, t, alive, parts);
         energy += JOINT_PENALTY * mergeCost * unlinked;
         return new Result(out[0], out[1], motions, residuals, total == 0 ? 0 : explained / (double) total,
-                finalMapping, energy + mergeCost * count, unlinked);
+                finalMapping, energy + mergeCost * count, unlinked, hidden, hiddenCharge);
     }
 
 

@@ -177,6 +177,27 @@ class GlobalRefinementTest {
         assertEquals(30 * (1 - GlobalRefinement.HIDDEN), energy[1] - energy[0], 1e-6);
     }
 
+    @Test
+    void aLowerHiddenChargeTakesOffItsShareOfEveryHiddenPointAndNothingElse() {
+        PointSet[] p = circleWithStretch(85);
+        int[] l1 = new int[p[0].size()], l2 = new int[p[1].size()];
+        java.util.Arrays.fill(l1, 1);
+        java.util.Arrays.fill(l2, 1);
+        RigidTransform[] start = {null, RigidTransform.IDENTITY};
+        GlobalRefinement cautious = refinement(p);
+        GlobalRefinement lenient = cautious.withHiddenCharge(0.5);
+        GlobalRefinement.Result a = cautious.refine(l1, l2, start), b = lenient.refine(l1, l2, start);
+        // the 30 stretch points are hidden inside the circle; the labelling does not depend on the charge
+        assertEquals(30, a.hidden);
+        assertEquals(30, b.hidden);
+        assertTrue(java.util.Arrays.equals(a.labels1, b.labels1) && java.util.Arrays.equals(a.labels2, b.labels2));
+        assertEquals(30 * (GlobalRefinement.HIDDEN - 0.5), a.energy - b.energy, 1e-6);
+        assertEquals(b.energy, a.energyAt(0.5), 1e-9);
+        assertEquals(a.energy, b.energyAt(GlobalRefinement.HIDDEN), 1e-9);
+        assertEquals(0.5, lenient.hiddenCharge(), 0);
+        assertEquals(GlobalRefinement.HIDDEN, cautious.hiddenCharge(), 0);
+    }
+
     /** Adds the outline of the axis-aligned box [x0, x1] x [y0, y1], every px, leaving out its top or bottom edge. */
     private static int box(double[] x, double[] y, int[] label, int n, int part, double x0, double x1, double y0,
             double y1, boolean top, boolean bottom) {
