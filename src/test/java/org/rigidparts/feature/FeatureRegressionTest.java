@@ -45,7 +45,7 @@ class FeatureRegressionTest {
                 Arguments.of("puppet-strong-dense", 0.99, true),
                 Arguments.of("puppet-strong-traced", 0.99, true),
                 Arguments.of("puppet-touch-dense", 0.97, true),
-                Arguments.of("puppet-touch-traced", 0.95, true));
+                Arguments.of("puppet-touch-traced", 0.98, true));
     }
 
     @ParameterizedTest(name = "{0}")
