@@ -254,18 +254,30 @@ final class IterativeSegmentation {
         }
     }
 
-    /** A generator that counts its draws, so that a remembered search can move it on by as many. */
+    /**
+     * A generator that counts its draws, so that a remembered search can move
+     * it on by as many. It mirrors the state of java.util.Random's linear
+     * congruential generator (its constants are part of Random's contract),
+     * so a skip of n draws is one jump of the state, not n draws: a search
+     * may have drawn several hundred thousand numbers.
+     */
     static final class CountingRandom extends Random {
         private static final long serialVersionUID = 1L;
+        private static final long MULTIPLIER = 0x5DEECE66DL;
+        private static final long ADDEND = 0xBL;
+        private static final long MASK = (1L << 48) - 1;
         private long draws;
+        private long state;
 
         CountingRandom(long seed) {
             super(seed);
+            state = (seed ^ MULTIPLIER) & MASK;
         }
 
         @Override
         protected int next(int bits) {
             draws++;
+            state = (state * MULTIPLIER + ADDEND) & MASK;
             return super.next(bits);
         }
 
@@ -275,9 +287,19 @@ final class IterativeSegmentation {
 
         /** Moves on as if {@code n} more draws had been made. */
         void skip(long n) {
-            for (long i = 0; i < n; i++) {
-                next(32);
+            // the n-th power of the step x -> M x + A, by squaring; all arithmetic modulo 2^48
+            long a = 1, c = 0, stepA = MULTIPLIER, stepC = ADDEND;
+            for (long k = n; k > 0; k >>= 1) {
+                if ((k & 1) != 0) {
+                    a = (a * stepA) & MASK;
+                    c = (c * stepA + stepC) & MASK;
+                }
+                stepC = ((stepA + 1) * stepC) & MASK;
+                stepA = (stepA * stepA) & MASK;
             }
+            state = (a * state + c) & MASK;
+            setSeed(state ^ MULTIPLIER); // setSeed scrambles with the multiplier, so this sets the state itself
+            draws += n;
         }
     }
 

@@ -54,6 +54,12 @@ public final class GlobalRefinement {
     static final double HIDDEN = 0.9;
 
     private final double hiddenCharge;
+    /**
+     * Every refinement made so far by its start (labels and motions), shared
+     * with the copies at other hidden charges: the charge changes no
+     * labelling, and the second search meets most of the first one's starts.
+     */
+    private final java.util.concurrent.ConcurrentHashMap<Start, Result> made;
     private final PointSet[] poses;
     private final CurveDistance[] curves;
     private final Silhouette[] silhouettes;
@@ -102,10 +108,12 @@ public final class GlobalRefinement {
         this.mergeCost = mergeCost;
         this.minPart = new int[] {minPart1, minPart2};
         this.hiddenCharge = HIDDEN;
+        this.made = new java.util.concurrent.ConcurrentHashMap<>();
     }
 
     private GlobalRefinement(GlobalRefinement g, double hiddenCharge) {
         this.hiddenCharge = hiddenCharge;
+        this.made = g.made;
         this.poses = g.poses;
         this.curves = g.curves;
         this.silhouettes = g.silhouettes;
@@ -184,6 +192,12 @@ public final class GlobalRefinement {
         public double energyAt(double charge) {
             return energy + (charge - hiddenCharge) * hidden;
         }
+
+        /** The same result with its energy at another hidden charge. */
+        Result chargedAt(double charge) {
+            return new Result(labels1, labels2, motions, residuals, explained, mapping, energyAt(charge), unlinked,
+                    hidden, charge);
+        }
     }
 
     /**
@@ -192,6 +206,54 @@ public final class GlobalRefinement {
      * @param motions initial motion of each label, index 0 unused
      */
     public Result refine(int[] labels1, int[] labels2, RigidTransform[] motions) {
+        Start start = new Start(labels1, labels2, motions);
+        Result known = made.get(start);
+        if (known == null) {
+            known = refineFrom(labels1, labels2, motions);
+            made.putIfAbsent(start, known);
+        }
+        return known.hiddenCharge == hiddenCharge ? known : known.chargedAt(hiddenCharge);
+    }
+
+    /** What a refinement starts from; the arrays are copied, so later changes by the caller do not reach it. */
+    private static final class Start {
+        private final int[] labels1;
+        private final int[] labels2;
+        private final double[] motions;
+        private final int hash;
+
+        Start(int[] labels1, int[] labels2, RigidTransform[] motions) {
+            this.labels1 = labels1.clone();
+            this.labels2 = labels2.clone();
+            this.motions = new double[3 * motions.length];
+            for (int k = 0; k < motions.length; k++) {
+                RigidTransform m = motions[k];
+                this.motions[3 * k] = m == null ? Double.NaN : m.angle();
+                this.motions[3 * k + 1] = m == null ? Double.NaN : m.tx();
+                this.motions[3 * k + 2] = m == null ? Double.NaN : m.ty();
+            }
+            this.hash = 31 * (31 * Arrays.hashCode(this.labels1) + Arrays.hashCode(this.labels2))
+                    + Arrays.hashCode(this.motions);
+        }
+
+        @Override
+        public int hashCode() {
+            return hash;
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            if (!(o instanceof Start)) {
+                return false;
+            }
+            Start s = (Start) o;
+            // Arrays.equals on doubles compares bits, so the NaN of a missing motion equals itself
+            return Arrays.equals(labels1, s.labels1) && Arrays.equals(labels2, s.labels2)
+                    && Arrays.equals(motions, s.motions);
+        }
+    }
+
+    private Result refineFrom(int[] labels1, int[] labels2, RigidTransform[] motions) {
         int given = motions.length - 1;
         int[][] labels = {labels1.clone(), labels2.clone()};
         RigidTransform[] t = linkRadius > 0 ? splitDistantPieces(labels, motions) : motions.clone();

@@ -26,4 +26,20 @@ class CountingRandomTest {
             assertEquals(next, plain.nextInt(1 << 30));
         }
     }
+
+    @Test
+    void aLongSkipJumpsToWhereAsManyDrawsWouldLeadTheGenerator() {
+        Random plain = new Random(-3);
+        long n = 1_000_003;
+        for (long i = 0; i < n; i++) {
+            plain.nextInt(1 << 30); // a power-of-two bound takes exactly one draw
+        }
+        IterativeSegmentation.CountingRandom jumped = new IterativeSegmentation.CountingRandom(-3);
+        jumped.nextInt(5);
+        jumped.skip(n - 1);
+        assertEquals(n, jumped.draws());
+        for (int i = 0; i < 10; i++) {
+            assertEquals(plain.nextLong(), jumped.nextLong());
+        }
+    }
 }

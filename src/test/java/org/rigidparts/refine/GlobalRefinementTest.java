@@ -198,6 +198,27 @@ class GlobalRefinementTest {
         assertEquals(GlobalRefinement.HIDDEN, cautious.hiddenCharge(), 0);
     }
 
+    @Test
+    void aRepeatedStartGivesTheSameResultAndAChangedOneIsRefinedAfresh() {
+        int[][] truth = new int[2][];
+        PointSet[] p = bars(30, truth);
+        RigidTransform[] motions = {null, RigidTransform.IDENTITY, RigidTransform.IDENTITY};
+        int[] l1 = new int[p[0].size()], l2 = new int[p[1].size()];
+        for (int i = 0; i < l1.length; i++) {
+            l1[i] = p[0].x(i) < 60 ? 1 : 2; // the cut in the wrong place, both parts still
+        }
+        java.util.Arrays.fill(l2, 1);
+        GlobalRefinement g = refinement(p);
+        GlobalRefinement.Result first = g.refine(l1, l2, motions);
+        assertEquals(first.energy, g.refine(l1.clone(), l2.clone(), motions.clone()).energy, 0);
+        // the caller changes its own arrays afterwards: the memo must not see that
+        java.util.Arrays.fill(l1, 1);
+        GlobalRefinement.Result changed = g.refine(l1, l2, motions);
+        GlobalRefinement.Result fresh = refinement(p).refine(l1, l2, motions);
+        assertEquals(fresh.energy, changed.energy, 1e-12);
+        assertTrue(java.util.Arrays.equals(fresh.labels1, changed.labels1));
+    }
+
     /** Adds the outline of the axis-aligned box [x0, x1] x [y0, y1], every px, leaving out its top or bottom edge. */
     private static int box(double[] x, double[] y, int[] label, int n, int part, double x0, double x1, double y0,
             double y1, boolean top, boolean bottom) {
