@@ -70,6 +70,8 @@ public final class FeaturePipeline {
                     refined = lenient;
                 }
             }
+            timer.begin("Last relabelling", 0.95);
+            refined = relabelledAtJudgedCharge(g, o1, refined);
             timer.begin("Refining motions", 0.95);
             // parts the discovery found by a RANSAC restart hang on no link yet
             refined = linkedByContact(o1, refined, 2 * options.growRadius(r));
@@ -124,9 +126,28 @@ public final class FeaturePipeline {
      * charge, though, lets wrong motions explain points as hidden along the
      * way (77 of 90, four animal and star pairs lost). So both searches run,
      * and the one cheaper at this charge is kept: 80 of 90 at 0.5, against
-     * 79 at 0.6 and 77 at 0.4 (docs/benchmarks.md).
+     * 79 at 0.6 and 77 at 0.4 (docs/benchmarks.md); 81 with the last
+     * relabelling at this charge ({@link #relabelledAtJudgedCharge}).
      */
     static final double LENIENT_HIDDEN = 0.5;
+
+    /**
+     * The chosen segmentation refined once more with a labelling that
+     * charges hidden points LENIENT_HIDDEN, as the choice between the
+     * searches did; kept when that lowers its energy at this charge. The
+     * searches' own labelling charges a hidden point a whole point, so a
+     * point that contact hides under its own part's motion goes to any part
+     * whose motion carries it near some curve, even a poor fit: a limb's
+     * stretch along the body ends up with the body. Only here, with every
+     * part and motion already chosen, does the lower charge give it back;
+     * during the search it lets wrong motions hide points (docs/benchmarks.md).
+     */
+    private static Refined relabelledAtJudgedCharge(GlobalRefinement g, PointSet o1, Refined found) {
+        GlobalRefinement judge = g.withHiddenCharge(LENIENT_HIDDEN).withChargedLabels();
+        Refined again = refine(judge, o1, found.result.motions, found.links, found.jointPositions(),
+                found.result.labels1, found.result.labels2);
+        return again.result.energyAt(LENIENT_HIDDEN) < found.result.energyAt(LENIENT_HIDDEN) ? again : found;
+    }
 
     /**
      * The search from the first run's detection, and where a part that no

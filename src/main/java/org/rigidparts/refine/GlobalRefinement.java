@@ -45,7 +45,7 @@ public final class GlobalRefinement {
      * its own part's motion carries inside the other pose's silhouette:
      * there it is most likely hidden, where contact fused the hull with
      * another part's, rather than wrong. The labelling still charges it a
-     * whole point. On the benchmark (docs/benchmarks.md) charges from 0.6 to
+     * whole point, unless made {@link #withChargedLabels}. On the benchmark (docs/benchmarks.md) charges from 0.6 to
      * 0.9 put the same number of pairs right; 0.9 is the one that lost none
      * that were right without it. This is the default; the feature
      * pipeline runs a second search at a lower charge (see
@@ -54,10 +54,13 @@ public final class GlobalRefinement {
     static final double HIDDEN = 0.9;
 
     private final double hiddenCharge;
+    /** Whether the labelling, too, charges a hidden point the hidden charge instead of a whole point. */
+    private final boolean chargedLabels;
     /**
      * Every refinement made so far by its start (labels and motions), shared
      * with the copies at other hidden charges: the charge changes no
      * labelling, and the second search meets most of the first one's starts.
+     * A charged labelling's starts carry their charge, so they stay apart.
      */
     private final java.util.concurrent.ConcurrentHashMap<Start, Result> made;
     private final PointSet[] poses;
@@ -108,11 +111,13 @@ public final class GlobalRefinement {
         this.mergeCost = mergeCost;
         this.minPart = new int[] {minPart1, minPart2};
         this.hiddenCharge = HIDDEN;
+        this.chargedLabels = false;
         this.made = new java.util.concurrent.ConcurrentHashMap<>();
     }
 
-    private GlobalRefinement(GlobalRefinement g, double hiddenCharge) {
+    private GlobalRefinement(GlobalRefinement g, double hiddenCharge, boolean chargedLabels) {
         this.hiddenCharge = hiddenCharge;
+        this.chargedLabels = chargedLabels;
         this.made = g.made;
         this.poses = g.poses;
         this.curves = g.curves;
@@ -133,7 +138,12 @@ public final class GlobalRefinement {
      * energy charges {@code charge} of a point for a hidden point instead.
      */
     public GlobalRefinement withHiddenCharge(double charge) {
-        return new GlobalRefinement(this, charge);
+        return new GlobalRefinement(this, charge, chargedLabels);
+    }
+
+    /** The same refinement whose labelling charges hidden points as its energy does. */
+    public GlobalRefinement withChargedLabels() {
+        return new GlobalRefinement(this, hiddenCharge, true);
     }
 
     /** What the energy charges for a hidden point, in points. */
@@ -206,7 +216,7 @@ public final class GlobalRefinement {
      * @param motions initial motion of each label, index 0 unused
      */
     public Result refine(int[] labels1, int[] labels2, RigidTransform[] motions) {
-        Start start = new Start(labels1, labels2, motions);
+        Start start = new Start(labels1, labels2, motions, chargedLabels ? hiddenCharge : Double.NaN);
         Result known = made.get(start);
         if (known == null) {
             known = refineFrom(labels1, labels2, motions);
@@ -222,10 +232,11 @@ public final class GlobalRefinement {
         private final double[] motions;
         private final int hash;
 
-        Start(int[] labels1, int[] labels2, RigidTransform[] motions) {
+        Start(int[] labels1, int[] labels2, RigidTransform[] motions, double charge) {
             this.labels1 = labels1.clone();
             this.labels2 = labels2.clone();
-            this.motions = new double[3 * motions.length];
+            this.motions = new double[3 * motions.length + 1];
+            this.motions[3 * motions.length] = charge;
             for (int k = 0; k < motions.length; k++) {
                 RigidTransform m = motions[k];
                 this.motions[3 * k] = m == null ? Double.NaN : m.angle();
@@ -436,10 +447,29 @@ public final class GlobalRefinement {
             CurveDistance target = otherLabels == null ? curves[1 - pose] : curveOf(1 - pose, otherLabels, k);
             RigidTransform m = pose == 0 ? t[k] : t[k].inverse();
             for (int i = 0; i < n; i++) {
-                c[i * (parts + 1) + k] = target == null ? 1 : cost(target, p.x(i), p.y(i), m);
+                double v = target == null ? 1 : cost(target, p.x(i), p.y(i), m);
+                if (v >= 1 && chargedLabels
+                        && silhouettes[1 - pose].encloses(m.applyX(p.x(i), p.y(i)), m.applyY(p.x(i), p.y(i)))) {
+                    v = HIDDEN_MARK;
+                }
+                c[i * (parts + 1) + k] = v;
             }
         }
         return c;
+    }
+
+
+    /**
+     * Marks the entry of a point its motion carries inside the other pose's
+     * silhouette, far from every curve, in a charged labelling's cost
+     * matrix: it counts as unexplained (1) in the residuals and the merge
+     * test, and as the hidden charge in the labelling ({@link #labelCost}).
+     */
+    static final double HIDDEN_MARK = 2.0;
+
+    /** What the labelling charges for a cost-matrix entry. */
+    private double labelCost(double c) {
+        return c == HIDDEN_MARK ? hiddenCharge : c;
     }
 
     private CurveDistance curveOf(int pose, int[] labels, int k) {
@@ -492,12 +522,12 @@ public final class GlobalRefinement {
                 }
                 double share = weight == 0 ? 0 : smoothing / weight;
                 int best = labels[i];
-                double bestCost = cost[i * stride + best] + share * (weight - votes[best]);
+                double bestCost = labelCost(cost[i * stride + best]) + share * (weight - votes[best]);
                 for (int k = 1; k <= parts; k++) {
                     if (!alive[k] || k == best) {
                         continue;
                     }
-                    double c = cost[i * stride + k] + share * (weight - votes[k]);
+                    double c = labelCost(cost[i * stride + k]) + share * (weight - votes[k]);
                     if (c < bestCost - 1e-12) {
                         bestCost = c;
                         best = k;
@@ -516,10 +546,10 @@ public final class GlobalRefinement {
         return changed;
     }
 
-    private static int cheapest(double[] cost, int i, int stride, boolean[] alive) {
+    private int cheapest(double[] cost, int i, int stride, boolean[] alive) {
         int best = -1;
         for (int k = 1; k < stride; k++) {
-            if (alive[k] && (best < 0 || cost[i * stride + k] < cost[i * stride + best])) {
+            if (alive[k] && (best < 0 || labelCost(cost[i * stride + k]) < labelCost(cost[i * stride + best]))) {
                 best = k;
             }
         }
@@ -632,7 +662,7 @@ public final class GlobalRefinement {
         for (int pose = 0; pose < 2; pose++) {
             for (int k = 0; k < u[pose].length; k++) {
                 int i = u[pose][k], l = labels[pose][i];
-                double r = under[pose][k] - cost[pose][i * stride + l];
+                double r = under[pose][k] - Math.min(1, cost[pose][i * stride + l]);
                 total += r;
                 if (l == a) {
                     riseA += r;
@@ -785,7 +815,7 @@ public final class GlobalRefinement {
                 int k = labels[pose][i];
                 int id = newId[k];
                 out[pose][i] = id;
-                double c = cost[pose][i * stride + k];
+                double c = Math.min(1, cost[pose][i * stride + k]);
                 sum[id] += c * tau * tau;
                 if (c >= 1) {
                     RigidTransform m = pose == 0 ? t[k] : t[k].inverse();

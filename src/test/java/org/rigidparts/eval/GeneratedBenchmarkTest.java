@@ -34,13 +34,14 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 25/30, 0.9626; medium 27/30, 0.9694; hard 28/30, 0.9724
-        RIGHT_FLOOR.put(Tier.EASY, 25);
+        // measured (docs/benchmarks.md): easy 26/30, 0.9632; medium 27/30, 0.9687; hard 28/30, 0.9770
+        // (the last relabelling at the judged charge raised hard's mean and took 0.0007 off medium's)
+        RIGHT_FLOOR.put(Tier.EASY, 26);
         RIGHT_FLOOR.put(Tier.MEDIUM, 27);
         RIGHT_FLOOR.put(Tier.HARD, 28);
         ACCURACY_FLOOR.put(Tier.EASY, 0.962);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.969);
-        ACCURACY_FLOOR.put(Tier.HARD, 0.972);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.968);
+        ACCURACY_FLOOR.put(Tier.HARD, 0.976);
     }
 
     private static List<Score> scores;

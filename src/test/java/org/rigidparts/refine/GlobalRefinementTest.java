@@ -199,6 +199,54 @@ class GlobalRefinementTest {
     }
 
     @Test
+    void aChargedLabellingGivesAHiddenStretchBackToThePartThatHidesIt() {
+        // pose 1: the circle (part 1) with a stretch inside it, and a bar (part 2) that moves down by
+        // 300 px; the stretch starts with the bar, whose motion carries it into the open, while the
+        // circle's (none) carries it inside the pose-2 circle, where it is hidden
+        PointSet[] c = circleWithStretch(85);
+        int nc = c[1].size(), ns = c[0].size() - nc, nb = 100;
+        double[] x1 = new double[nc + ns + nb], y1 = new double[x1.length];
+        double[] x2 = new double[nc + nb], y2 = new double[x2.length];
+        int[] l1 = new int[x1.length], l2 = new int[x2.length];
+        for (int i = 0; i < nc + ns; i++) {
+            x1[i] = c[0].x(i);
+            y1[i] = c[0].y(i);
+            l1[i] = i < nc ? 1 : 2;
+        }
+        for (int i = 0; i < nc; i++) {
+            x2[i] = c[1].x(i);
+            y2[i] = c[1].y(i);
+            l2[i] = 1;
+        }
+        for (int k = 0; k < nb; k++) {
+            x1[nc + ns + k] = k;
+            y1[nc + ns + k] = 300;
+            l1[nc + ns + k] = 2;
+            x2[nc + k] = k;
+            y2[nc + k] = 600;
+            l2[nc + k] = 2;
+        }
+        PointSet[] p = {new PointSet(x1, y1), new PointSet(x2, y2)};
+        RigidTransform[] start = {null, RigidTransform.IDENTITY, new RigidTransform(0, 0, 300)};
+        GlobalRefinement lenient = refinement(p).withHiddenCharge(0.3);
+        GlobalRefinement.Result plain = lenient.refine(l1, l2, start);
+        GlobalRefinement.Result charged = lenient.withChargedLabels().refine(l1, l2, start);
+        int withCircle = 0, withCircleCharged = 0;
+        for (int i = nc; i < nc + ns; i++) {
+            withCircle += plain.labels1[i] == plain.labels1[0] ? 1 : 0;
+            withCircleCharged += charged.labels1[i] == charged.labels1[0] ? 1 : 0;
+        }
+        // a whole point either way: the stretch stays with the bar, unexplained
+        assertEquals(0, withCircle);
+        assertEquals(0, plain.hidden);
+        // charged as hidden, it is cheaper with the circle
+        assertEquals(ns, withCircleCharged);
+        assertEquals(ns, charged.hidden);
+        assertEquals(2, charged.partCount());
+        assertTrue(charged.energy < plain.energy, charged.energy + " against " + plain.energy);
+    }
+
+    @Test
     void aRepeatedStartGivesTheSameResultAndAChangedOneIsRefinedAfresh() {
         int[][] truth = new int[2][];
         PointSet[] p = bars(30, truth);
