@@ -202,12 +202,12 @@ public final class FeaturePipeline {
         timer.begin("Fusing", 0.92);
         refined = fused(o1, refined, pool, options, r);
         Refined first = pool.get(0), fusedBest = refined;
-        refined = finished(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
+        refined = finished(o1, o2, d1, d2, refined, options, r, scale, tau, timer, shared);
         // The energy before the last stages foretells the energy after them poorly: a first
         // part that took several limbs at once comes out right once the limb splits have cut
         // it up. So an unreliable result is weighed against the first run's, finished too.
         if (first != fusedBest && !reliable(refined)) {
-            Refined other = finished(o1, o2, d1, d2, first, options, r, scale, tau, timer);
+            Refined other = finished(o1, o2, d1, d2, first, options, r, scale, tau, timer, shared);
             if (other.result.energy < refined.result.energy) {
                 refined = other;
             }
@@ -445,7 +445,7 @@ public final class FeaturePipeline {
             }
         }
         best = reseeded(o1, o2, d1, d2, best, options, r, scale, timer, shared, all, true);
-        return finished(o1, o2, d1, d2, fused(o1, best, all, options, r), options, r, scale, tau, timer);
+        return finished(o1, o2, d1, d2, fused(o1, best, all, options, r), options, r, scale, tau, timer, shared);
     }
 
     /** The results of the jobs, run one after the other on this thread. */
@@ -589,12 +589,12 @@ public final class FeaturePipeline {
 
     /** The last stages: parts the discovery missed, limbs hidden in a part, parts that do not pay, parts in pieces. */
     private static Refined finish(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
-            SegmentationOptions options, double r, double scale, double tau, StageTimer timer) {
+            SegmentationOptions options, double r, double scale, double tau, StageTimer timer, LimbSplits limbs) {
         timer.begin("Missed parts", 0.93);
         Refined refined = addMissedParts(o1, o2, d1, d2, found, options, r, scale, tau);
         refined = dropUnhinged(o1, refined, options, r, scale);
         timer.begin("Limb splits", 0.935);
-        refined = splitLimbs(o1, o2, refined, options, r, tau);
+        refined = splitLimbs(o1, refined, options, r, limbs);
         timer.begin("Pruning parts", 0.94);
         refined = pruned(o1, refined);
         timer.begin("Piece splits", 0.945);
@@ -612,10 +612,12 @@ public final class FeaturePipeline {
      * nothing would change nothing the next time either.
      */
     private static Refined finished(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
-            SegmentationOptions options, double r, double scale, double tau, StageTimer timer) {
+            SegmentationOptions options, double r, double scale, double tau, StageTimer timer,
+            IterativeSegmentation.Shared shared) {
         Refined refined = found;
+        LimbSplits limbs = shared.limbSplits(() -> limbSplits(o1, o2, options, r, tau));
         for (int pass = 0; pass < FINISH_PASSES; pass++) {
-            Refined again = finish(o1, o2, d1, d2, refined, options, r, scale, tau, timer);
+            Refined again = finish(o1, o2, d1, d2, refined, options, r, scale, tau, timer, limbs);
             if (again == refined || (pass > 0 && !(again.result.energy < refined.result.energy))) {
                 break;
             }
@@ -730,10 +732,14 @@ public final class FeaturePipeline {
      * one stays when the refined segmentation with it ends at a lower energy,
      * linked by a joint at its pivot to the part it came out of.
      */
-    private static Refined splitLimbs(PointSet o1, PointSet o2, Refined found, SegmentationOptions options,
-            double r, double tau) {
-        LimbSplits splits = new LimbSplits(o1, o2, tau, CURVE_REACH * r, options.minPartPoints(o1.size()),
+    private static LimbSplits limbSplits(PointSet o1, PointSet o2, SegmentationOptions options, double r,
+            double tau) {
+        return new LimbSplits(o1, o2, tau, CURVE_REACH * r, options.minPartPoints(o1.size()),
                 options.minPartPoints(o2.size()));
+    }
+
+    private static Refined splitLimbs(PointSet o1, Refined found, SegmentationOptions options, double r,
+            LimbSplits splits) {
         double adjacency = 2 * options.growRadius(r);
         return inRounds(found, LIMB_ROUNDS, LIMB_PROPOSALS,
                 best -> splits.propose(best.result.labels1, best.result.labels2, best.result.motions),

@@ -9,6 +9,7 @@ import java.util.Random;
 import java.util.Set;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.IntList;
+import org.rigidparts.core.MemoKey;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.RegionGrowing;
 import org.rigidparts.core.RigidTransform;
@@ -190,6 +191,25 @@ final class IterativeSegmentation {
         /** Every search made so far, by its inputs; runs side by side share it. */
         final java.util.concurrent.ConcurrentHashMap<SearchKey, Remembered> searches =
                 new java.util.concurrent.ConcurrentHashMap<>();
+        /**
+         * Every joint rotation made so far, by its inputs: runs that find the same parent and
+         * cluster ask for the same rotation (101 of puppet-arms-dense's 170).
+         */
+        final java.util.concurrent.ConcurrentHashMap<MemoKey, Rotation> rotations =
+                new java.util.concurrent.ConcurrentHashMap<>();
+        /**
+         * The limb splits of the last stages, made once: both searches, at either hidden
+         * charge, finish many of the same parts, and a split's proposal does not depend on the
+         * charge (each of ArticulatedBody3's 9 parts was proposed twice).
+         */
+        private LimbSplits limbSplits;
+
+        synchronized LimbSplits limbSplits(java.util.function.Supplier<LimbSplits> make) {
+            if (limbSplits == null) {
+                limbSplits = make.get();
+            }
+            return limbSplits;
+        }
     }
 
     /**
@@ -372,19 +392,17 @@ final class IterativeSegmentation {
     }
 
     private DetectedPart rotateIntoPlace(DetectedPart parent, int[] a, double[] ja, int[] b, double[] jb) {
-        Subset src = new Subset(o1, a, growRadius);
-        Subset dst = new Subset(o2, b, growRadius);
         if ("overlap".equals(options.jointSearch())) {
-            LinkedPartSearch.Result res = new LinkedPartSearch(options.jointOverlap(r), options.minJointWeight())
-                    .run(src, dst, ja[0], ja[1], parent.motion, new Subset(o1, parent.members1, growRadius), pivotReach,
-                            pivotReach / 2);
-            double tau = options.jointOverlap(r);
-            RigidTransform t = res.transform;
-            Overlap o = options.largestOverlapOnly() ? Overlap.of(src, dst, t, tau, growRadius)
-                    : Overlap.meaningful(src, dst, t, tau, growRadius, minPart1, minPart2);
-            if (options.erodeOverlaps()) {
-                o = o.eroded(src, dst, erosion(tau));
+            // beyond the pair and the options, which one Shared never mixes
+            MemoKey key = MemoKey.of(new int[][] {a, b, parent.members1}, parent.motion, ja[0], ja[1]);
+            Rotation known = shared.rotations.get(key);
+            if (known == null) {
+                known = rotation(new Subset(o1, a, growRadius), new Subset(o2, b, growRadius), ja, parent);
+                shared.rotations.putIfAbsent(key, known);
             }
+            LinkedPartSearch.Result res = known.result;
+            RigidTransform t = res.transform;
+            Overlap o = known.overlap;
             double qx = parent.motion.applyX(res.pivotX, res.pivotY), qy = parent.motion.applyY(res.pivotX, res.pivotY);
             boolean ok = o.cluster1.length >= minPart1 && o.cluster2.length >= minPart2;
             diagnostics.rotations.add(new FeatureDiagnostics.Rotation(parent.id, ok ? parts.size() + 1 : 0, res.pivotX,
@@ -393,9 +411,11 @@ final class IterativeSegmentation {
             if (!ok) {
                 return null;
             }
-            return addPart(members(src, o.cluster1), members(dst, o.cluster2), t, parent.id,
+            return addPart(members(a, o.cluster1), members(b, o.cluster2), t, parent.id,
                     new double[] {res.pivotX, res.pivotY, qx, qy});
         }
+        Subset src = new Subset(o1, a, growRadius);
+        Subset dst = new Subset(o2, b, growRadius);
         boolean greedy = "greedy".equals(options.jointSearch());
         JointRotation jr = new JointRotation(options.minJointWeight(), greedy);
         // The thesis rotates about the two contact estimates. A joint is fixed in its parent,
@@ -579,10 +599,39 @@ final class IterativeSegmentation {
         return a;
     }
 
+    /** The joint rotation of thesis 4.2.7 by LinkedPartSearch and the overlap it leaves. */
+    private Rotation rotation(Subset src, Subset dst, double[] ja, DetectedPart parent) {
+        double tau = options.jointOverlap(r);
+        LinkedPartSearch.Result res = new LinkedPartSearch(tau, options.minJointWeight()).run(src, dst, ja[0], ja[1],
+                parent.motion, new Subset(o1, parent.members1, growRadius), pivotReach, pivotReach / 2);
+        Overlap o = options.largestOverlapOnly() ? Overlap.of(src, dst, res.transform, tau, growRadius)
+                : Overlap.meaningful(src, dst, res.transform, tau, growRadius, minPart1, minPart2);
+        if (options.erodeOverlaps()) {
+            o = o.eroded(src, dst, erosion(tau));
+        }
+        return new Rotation(res, o);
+    }
+
+    /** A joint rotation's outcome, the same for every run that asks with the same inputs. */
+    private static final class Rotation {
+        final LinkedPartSearch.Result result;
+        final Overlap overlap;
+
+        Rotation(LinkedPartSearch.Result result, Overlap overlap) {
+            this.result = result;
+            this.overlap = overlap;
+        }
+    }
+
     private static int[] members(Subset s, int[] slots) {
+        return members(s.members, slots);
+    }
+
+    /** The pose's indices of these slots of {@code members}, ascending. */
+    private static int[] members(int[] members, int[] slots) {
         int[] m = new int[slots.length];
         for (int k = 0; k < slots.length; k++) {
-            m[k] = s.members[slots[k]];
+            m[k] = members[slots[k]];
         }
         java.util.Arrays.sort(m);
         return m;

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.rigidparts.core.CurveDistance;
 import org.rigidparts.core.IntList;
+import org.rigidparts.core.MemoKey;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.RigidTransform;
 
@@ -48,6 +49,7 @@ final class LimbSplits {
         this.reach = reach;
         this.minPart1 = minPart1;
         this.minPart2 = minPart2;
+        this.made = new java.util.concurrent.ConcurrentHashMap<>();
     }
 
     /** A second motion inside a part: its points in both poses, the motion, the part it splits and the pivot. */
@@ -91,6 +93,23 @@ final class LimbSplits {
         if (m1.length < 2 * minPart1 || m2.length < 2 * minPart2) {
             return null;
         }
+        MemoKey key = MemoKey.of(new int[][] {m1, m2}, motion, k);
+        java.util.Optional<Proposal> known = made.get(key);
+        if (known == null) {
+            known = java.util.Optional.ofNullable(search(k, m1, m2, motion));
+            made.putIfAbsent(key, known);
+        }
+        return known.orElse(null);
+    }
+
+    /**
+     * The proposals made so far, by the part they split, its members and its
+     * motion: the searches of a pair finish many of the same parts, and a
+     * later round asks again for the parts the last one left alone.
+     */
+    private final java.util.Map<MemoKey, java.util.Optional<Proposal>> made;
+
+    private Proposal search(int k, int[] m1, int[] m2, RigidTransform motion) {
         CurveDistance target = new CurveDistance(o2.subset(m2), reach);
         int[] scored = evenly(m1, MAX_SCORED), pivots = evenly(m1, MAX_PIVOTS);
         double[] own = new double[scored.length];
