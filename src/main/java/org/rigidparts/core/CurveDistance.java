@@ -16,6 +16,11 @@ public final class CurveDistance {
     private final int[] left;
     private final int[] right;
     private final double reach;
+    /** The samples' bounding box: a query beyond it by more than cap + reach needs no grid lookup. */
+    private final double minX;
+    private final double minY;
+    private final double maxX;
+    private final double maxY;
 
     /**
      * @param reach how far a curve neighbour may be, px: a gap wider than this
@@ -25,6 +30,11 @@ public final class CurveDistance {
         this.points = points;
         this.reach = reach;
         this.index = new GridIndex(points, Math.max(1.0, reach / 2));
+        double[] b = points.bounds();
+        minX = b[0];
+        minY = b[1];
+        maxX = b[2];
+        maxY = b[3];
         int n = points.size();
         left = new int[n];
         right = new int[n];
@@ -37,6 +47,11 @@ public final class CurveDistance {
         this.points = points;
         this.reach = reach;
         this.index = new GridIndex(points, Math.max(1.0, reach / 2));
+        double[] b = points.bounds();
+        minX = b[0];
+        minY = b[1];
+        maxX = b[2];
+        maxY = b[3];
         this.left = left;
         this.right = right;
     }
@@ -125,6 +140,9 @@ public final class CurveDistance {
      * {@code cap + reach} means no curve within {@code cap}.
      */
     public double distanceAtMost(double x, double y, double cap) {
+        if (beyondBox(x, y, cap)) {
+            return Double.POSITIVE_INFINITY;
+        }
         int q = index.nearestWithin(x, y, cap + reach);
         if (q < 0) {
             return Double.POSITIVE_INFINITY;
@@ -139,6 +157,9 @@ public final class CurveDistance {
      * sample lies within {@code cap + reach}.
      */
     public int footWithin(double x, double y, double cap, double[] foot) {
+        if (beyondBox(x, y, cap)) {
+            return -1;
+        }
         int q = index.nearestWithin(x, y, cap + reach);
         if (q >= 0) {
             footDistance2(q, x, y, foot);
@@ -156,6 +177,19 @@ public final class CurveDistance {
             footDistance2(q, x, y, foot);
         }
         return q;
+    }
+
+    /**
+     * Whether (x, y) lies farther than cap + reach outside the samples'
+     * bounding box, so that no sample is within that distance. Most queries
+     * of a motion against a part far from where it carries the point end
+     * here (four in five of the refinement's on puppet-arms-dense). The
+     * margin stays on the safe side of rounding; an empty set (NaN box)
+     * never ends here.
+     */
+    private boolean beyondBox(double x, double y, double cap) {
+        double lim = (cap + reach) * (1 + 1e-9) + 1e-9;
+        return x < minX - lim || x > maxX + lim || y < minY - lim || y > maxY + lim;
     }
 
     private double footDistance2(int q, double x, double y, double[] foot) {

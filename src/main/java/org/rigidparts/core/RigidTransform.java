@@ -87,6 +87,15 @@ public final class RigidTransform {
         if (a > -Math.PI && a <= Math.PI) {
             return a; // the remainder below would give a itself, only slower
         }
+        // A turn added to an angle lands here often. Within +-7 rad the remainder takes away one
+        // full turn, and that subtraction is exact (Sterbenz), so it equals the remainder's result.
+        if (a > Math.PI && a <= 7.0) {
+            return a - 2 * Math.PI;
+        }
+        if (a <= -Math.PI && a >= -7.0) {
+            double r = a + 2 * Math.PI;
+            return r == 0 ? -0.0 : r; // a zero remainder keeps the sign of a
+        }
         double r = Math.IEEEremainder(a, 2 * Math.PI);
         return r <= -Math.PI ? r + 2 * Math.PI : r;
     }

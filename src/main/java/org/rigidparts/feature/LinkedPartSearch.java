@@ -69,7 +69,11 @@ final class LinkedPartSearch {
                 }
                 for (int k = 0; k < 72; k++) {
                     double a = -Math.PI + k * Math.toRadians(5);
-                    offer(seeds, new double[] {px, py, a, cost(src, dst, about(px, py, parent, a), w, cut[0])});
+                    double limit = limit(seeds, a);
+                    double c = cost(src, dst, about(px, py, parent, a), w, cut[0], limit);
+                    if (c < limit) {
+                        offer(seeds, new double[] {px, py, a, c});
+                    }
                 }
             }
         }
@@ -90,7 +94,7 @@ final class LinkedPartSearch {
                             if (!plausible(px, py, src, parentPoints, near)) {
                                 continue;
                             }
-                            double c = cost(src, dst, about(px, py, parent, a), w, cut[level]);
+                            double c = cost(src, dst, about(px, py, parent, a), w, cut[level], b[3]);
                             if (c < b[3]) {
                                 b = new double[] {px, py, a, c};
                             }
@@ -183,6 +187,21 @@ final class LinkedPartSearch {
         }
     }
 
+    /**
+     * The cost a candidate at angle {@code a} must stay under to change the
+     * seeds (see {@link #offer}): the cost of the first seed within the
+     * angle gap, else the worst seed's once all are taken.
+     */
+    private static double limit(double[][] seeds, double a) {
+        double sep = Math.toRadians(15);
+        for (double[] seed : seeds) {
+            if (seed != null && angleGap(seed[2], a) < sep) {
+                return seed[3];
+            }
+        }
+        return seeds[seeds.length - 1] == null ? Double.POSITIVE_INFINITY : seeds[seeds.length - 1][3];
+    }
+
     private static int byCost(double[] a, double[] b) {
         if (a == null || b == null) {
             return a == null ? (b == null ? 0 : 1) : -1;
@@ -202,7 +221,13 @@ final class LinkedPartSearch {
         return new RigidTransform(a, qx - (c * px - s * py), qy - (s * px + c * py));
     }
 
-    private static double cost(Subset src, Subset dst, RigidTransform t, double[] w, double cut) {
+    /**
+     * The candidate's score, or +infinity as soon as its partial sum reaches
+     * {@code limit}: the terms are never negative, so such a candidate can
+     * only lose to the one it is compared with, and most wrong turns are
+     * given up after a few points.
+     */
+    private static double cost(Subset src, Subset dst, RigidTransform t, double[] w, double cut, double limit) {
         double c2 = cut * cut, e = 0;
         for (int i = 0; i < src.size(); i++) {
             if (w[i] == 0) {
@@ -213,6 +238,9 @@ final class LinkedPartSearch {
             int j = dst.index.nearestWithin(x, y, cut);
             double dx = j < 0 ? 0 : dst.points.x(j) - x, dy = j < 0 ? 0 : dst.points.y(j) - y;
             e += w[i] * (j < 0 ? c2 : Math.min(dx * dx + dy * dy, c2));
+            if (e >= limit) {
+                return Double.POSITIVE_INFINITY;
+            }
         }
         return e;
     }

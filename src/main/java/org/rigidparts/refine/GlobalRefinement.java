@@ -616,9 +616,10 @@ public final class GlobalRefinement {
         double[] d = new double[m.length];
         for (int k = 0; k < m.length; k++) {
             double x = p.x(m[k]), y = p.y(m[k]);
-            d[k] = Math.hypot(ta.applyX(x, y) - tb.applyX(x, y), ta.applyY(x, y) - tb.applyY(x, y));
+            double dx = ta.applyX(x, y) - tb.applyX(x, y), dy = ta.applyY(x, y) - tb.applyY(x, y);
+            d[k] = dx * dx + dy * dy; // squared: the median's order is the same, without a hypot per point
         }
-        return Select.kth(d, d.length / 2) < ALIKE * tau;
+        return Select.kth(d, d.length / 2) < (ALIKE * tau) * (ALIKE * tau);
     }
 
     /** Median disagreement of two motions, in taus, up to which a merge is tried. */
@@ -760,29 +761,29 @@ public final class GlobalRefinement {
         double[] ax = new double[n], ay = new double[n], bx = new double[n], by = new double[n], w = new double[n];
         double[] foot = new double[2];
         RigidTransform t = start;
-        double gate = 2 * tau;
+        double gate = 2 * tau, gate2 = gate * gate; // squared distances: no hypot per point
         for (int step = 0; step < FIT_STEPS; step++) {
             int used = 0;
             for (int i = 0; i < a.size(); i++) {
                 double x = t.applyX(a.x(i), a.y(i)), y = t.applyY(a.x(i), a.y(i));
-                double d = cb.footWithin(x, y, gate, foot) < 0 ? Double.POSITIVE_INFINITY
-                        : Math.hypot(foot[0] - x, foot[1] - y);
+                double d2 = cb.footWithin(x, y, gate, foot) < 0 ? Double.POSITIVE_INFINITY
+                        : (foot[0] - x) * (foot[0] - x) + (foot[1] - y) * (foot[1] - y);
                 ax[used] = a.x(i);
                 ay[used] = a.y(i);
                 bx[used] = foot[0];
                 by[used] = foot[1];
-                w[used++] = d < gate ? 1 : 0;
+                w[used++] = d2 < gate2 ? 1 : 0;
             }
             RigidTransform inv = t.inverse();
             for (int j = 0; j < b.size(); j++) {
                 double x = inv.applyX(b.x(j), b.y(j)), y = inv.applyY(b.x(j), b.y(j));
-                double d = ca.footWithin(x, y, gate, foot) < 0 ? Double.POSITIVE_INFINITY
-                        : Math.hypot(foot[0] - x, foot[1] - y);
+                double d2 = ca.footWithin(x, y, gate, foot) < 0 ? Double.POSITIVE_INFINITY
+                        : (foot[0] - x) * (foot[0] - x) + (foot[1] - y) * (foot[1] - y);
                 ax[used] = foot[0];
                 ay[used] = foot[1];
                 bx[used] = b.x(j);
                 by[used] = b.y(j);
-                w[used++] = d < gate ? 1 : 0;
+                w[used++] = d2 < gate2 ? 1 : 0;
             }
             RigidTransform next = Procrustes.fitWeighted(ax, ay, bx, by, w, used);
             if (next == null) {

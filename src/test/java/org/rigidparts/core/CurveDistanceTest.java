@@ -112,4 +112,24 @@ class CurveDistanceTest {
         CurveDistance c = new CurveDistance(two, 10);
         assertEquals(15, c.distance(15, 0), 1e-9);
     }
+
+    @Test
+    void theBoundingBoxShortcutGivesTheGridsAnswerNearTheBoxToo() {
+        // queries around and beyond the box of the samples, many of them within cap + reach of it:
+        // the shortcut may only answer where no sample is within cap + reach
+        PointSet ring = circle(40, 6, 0.3);
+        double reach = 15, cap = 4;
+        CurveDistance c = new CurveDistance(ring, reach);
+        java.util.Random r = new java.util.Random(7);
+        double[] foot = new double[2];
+        for (int q = 0; q < 20_000; q++) {
+            double qx = 100 + 130 * (2 * r.nextDouble() - 1), qy = 100 + 130 * (2 * r.nextDouble() - 1);
+            int near = c.index().nearest(qx, qy);
+            boolean within = Math.hypot(ring.x(near) - qx, ring.y(near) - qy) <= cap + reach;
+            double d = c.distanceAtMost(qx, qy, cap);
+            double full = c.distance(qx, qy);
+            assertEquals(within && full <= cap ? full : Double.POSITIVE_INFINITY, d, 0.0);
+            assertEquals(within ? near : -1, c.footWithin(qx, qy, cap, foot));
+        }
+    }
 }
