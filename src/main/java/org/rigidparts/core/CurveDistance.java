@@ -135,15 +135,15 @@ public final class CurveDistance {
 
     /**
      * As {@link #distance}, but +infinity whenever the distance exceeds
-     * {@code cap}. Far queries are answered from a few grid cells: a curve
-     * segment is never longer than the reach, so no sample within
-     * {@code cap + reach} means no curve within {@code cap}.
+     * {@code cap}. Far queries are answered from a few grid cells: see
+     * {@link #searchRadius}.
      */
     public double distanceAtMost(double x, double y, double cap) {
-        if (beyondBox(x, y, cap)) {
+        double radius = searchRadius(cap);
+        if (beyondBox(x, y, radius)) {
             return Double.POSITIVE_INFINITY;
         }
-        int q = index.nearestWithin(x, y, cap + reach);
+        int q = index.nearestWithin(x, y, radius);
         if (q < 0) {
             return Double.POSITIVE_INFINITY;
         }
@@ -154,13 +154,15 @@ public final class CurveDistance {
     /**
      * As {@link #foot}, for a query that counts only when the curve lies
      * within {@code cap}: returns -1, and leaves {@code foot} alone, when no
-     * sample lies within {@code cap + reach}.
+     * sample lies within {@link #searchRadius}, so that the curve is farther
+     * than {@code cap}.
      */
     public int footWithin(double x, double y, double cap, double[] foot) {
-        if (beyondBox(x, y, cap)) {
+        double radius = searchRadius(cap);
+        if (beyondBox(x, y, radius)) {
             return -1;
         }
-        int q = index.nearestWithin(x, y, cap + reach);
+        int q = index.nearestWithin(x, y, radius);
         if (q >= 0) {
             footDistance2(q, x, y, foot);
         }
@@ -180,15 +182,28 @@ public final class CurveDistance {
     }
 
     /**
-     * Whether (x, y) lies farther than cap + reach outside the samples'
-     * bounding box, so that no sample is within that distance. Most queries
-     * of a motion against a part far from where it carries the point end
-     * here (four in five of the refinement's on puppet-arms-dense). The
-     * margin stays on the safe side of rounding; an empty set (NaN box)
-     * never ends here.
+     * How far the nearest sample may lie when the curve is within
+     * {@code cap}: sqrt(cap^2 + (reach / 2)^2), with a margin for rounding.
+     * The distance is measured at the nearest sample q, d away, to q and to
+     * its two segments. Each segment is at most the reach long and its far
+     * end is at least d away too (q is the nearest), so no point of it is
+     * nearer than sqrt(d^2 - (reach / 2)^2). A query whose nearest sample
+     * lies farther than this radius therefore has no curve within cap, and a
+     * grid query this wide, rather than cap + reach, looks at a few times
+     * fewer cells.
      */
-    private boolean beyondBox(double x, double y, double cap) {
-        double lim = (cap + reach) * (1 + 1e-9) + 1e-9;
+    private double searchRadius(double cap) {
+        return Math.sqrt(cap * cap + 0.25 * reach * reach) * (1 + 1e-9) + 1e-9;
+    }
+
+    /**
+     * Whether (x, y) lies farther than {@code radius} outside the samples'
+     * bounding box, so that no sample is within it: most queries of a motion
+     * against a part far from where it carries the point end here. An empty
+     * set (NaN box) never does.
+     */
+    private boolean beyondBox(double x, double y, double radius) {
+        double lim = radius * (1 + 1e-9) + 1e-9;
         return x < minX - lim || x > maxX + lim || y < minY - lim || y > maxY + lim;
     }
 

@@ -114,22 +114,29 @@ class CurveDistanceTest {
     }
 
     @Test
-    void theBoundingBoxShortcutGivesTheGridsAnswerNearTheBoxToo() {
-        // queries around and beyond the box of the samples, many of them within cap + reach of it:
-        // the shortcut may only answer where no sample is within cap + reach
+    void aBoundedQueryAgreesWithTheFullDistanceNearAndFarFromTheCurve() {
+        // queries around and beyond the box of the samples: the bounded query looks only as far as
+        // the curve could still be within cap, and skips the grid beyond the box, yet must answer
+        // as the unbounded distance does
         PointSet ring = circle(40, 6, 0.3);
-        double reach = 15, cap = 4;
+        double reach = 15;
         CurveDistance c = new CurveDistance(ring, reach);
         java.util.Random r = new java.util.Random(7);
-        double[] foot = new double[2];
+        double[] foot = new double[2], full = new double[2];
         for (int q = 0; q < 20_000; q++) {
             double qx = 100 + 130 * (2 * r.nextDouble() - 1), qy = 100 + 130 * (2 * r.nextDouble() - 1);
-            int near = c.index().nearest(qx, qy);
-            boolean within = Math.hypot(ring.x(near) - qx, ring.y(near) - qy) <= cap + reach;
-            double d = c.distanceAtMost(qx, qy, cap);
-            double full = c.distance(qx, qy);
-            assertEquals(within && full <= cap ? full : Double.POSITIVE_INFINITY, d, 0.0);
-            assertEquals(within ? near : -1, c.footWithin(qx, qy, cap, foot));
+            double cap = q % 2 == 0 ? 4 : 0.5 + 30 * r.nextDouble();
+            double d = c.distance(qx, qy);
+            assertEquals(d <= cap ? d : Double.POSITIVE_INFINITY, c.distanceAtMost(qx, qy, cap), 0.0);
+            int near = c.foot(qx, qy, full);
+            int got = c.footWithin(qx, qy, cap, foot);
+            if (d <= cap) {
+                assertEquals(near, got);
+                assertEquals(full[0], foot[0], 0.0);
+                assertEquals(full[1], foot[1], 0.0);
+            } else {
+                assertTrue(got == -1 || got == near);
+            }
         }
     }
 }
