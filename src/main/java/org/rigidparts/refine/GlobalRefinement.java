@@ -437,25 +437,30 @@ public final class GlobalRefinement {
      * {@code otherLabels} null, to the whole other pose.
      */
     private double[] costs(int pose, RigidTransform[] t, boolean[] alive, int[] otherLabels) {
-        PointSet p = poses[pose];
-        int parts = t.length - 1, n = p.size();
+        int parts = t.length - 1, n = poses[pose].size();
         double[] c = new double[n * (parts + 1)];
         for (int k = 1; k <= parts; k++) {
-            if (!alive[k]) {
-                continue;
-            }
-            CurveDistance target = otherLabels == null ? curves[1 - pose] : curveOf(1 - pose, otherLabels, k);
-            RigidTransform m = pose == 0 ? t[k] : t[k].inverse();
-            for (int i = 0; i < n; i++) {
-                double v = target == null ? 1 : cost(target, p.x(i), p.y(i), m);
-                if (v >= 1 && chargedLabels
-                        && silhouettes[1 - pose].encloses(m.applyX(p.x(i), p.y(i)), m.applyY(p.x(i), p.y(i)))) {
-                    v = HIDDEN_MARK;
-                }
-                c[i * (parts + 1) + k] = v;
+            if (alive[k]) {
+                column(pose, t, k, otherLabels, c);
             }
         }
         return c;
+    }
+
+    /** Fills column k of a cost matrix of {@link #costs}; each entry depends on part k alone. */
+    private void column(int pose, RigidTransform[] t, int k, int[] otherLabels, double[] c) {
+        PointSet p = poses[pose];
+        int stride = t.length, n = p.size();
+        CurveDistance target = otherLabels == null ? curves[1 - pose] : curveOf(1 - pose, otherLabels, k);
+        RigidTransform m = pose == 0 ? t[k] : t[k].inverse();
+        for (int i = 0; i < n; i++) {
+            double v = target == null ? 1 : cost(target, p.x(i), p.y(i), m);
+            if (v >= 1 && chargedLabels
+                    && silhouettes[1 - pose].encloses(m.applyX(p.x(i), p.y(i)), m.applyY(p.x(i), p.y(i)))) {
+                v = HIDDEN_MARK;
+            }
+            c[i * stride + k] = v;
+        }
     }
 
 
@@ -564,6 +569,10 @@ public final class GlobalRefinement {
             RigidTransform[] motions) {
         boolean any = false;
         int stride = parts + 1;
+        // What each pair's trial found. A merge changes only its own two parts: their labels,
+        // motion and cost columns. Every other pair would find the same again, so only the pairs
+        // of those two are tried anew (a fusion starts with each part twice and merges many).
+        MergeTrial[] trials = new MergeTrial[stride * stride];
         while (true) {
             int ba = -1, bb = -1;
             double best = Double.POSITIVE_INFINITY;
@@ -573,20 +582,16 @@ public final class GlobalRefinement {
                     if (!alive[a] || !alive[b]) {
                         continue;
                     }
-                    if (!alike(labels[0], a, b, motions[a], motions[b])
-                            || (linkRadius > 0 && !near(labels[0], a, b))) {
-                        continue;
+                    MergeTrial trial = trials[a * stride + b];
+                    if (trial == null) {
+                        trial = trial(labels, cost, stride, a, b, motions);
+                        trials[a * stride + b] = trial;
                     }
-                    // Pieces of one part, each fitted on its own, may disagree by a pixel: fit them
-                    // together, and merge when the union costs little more than the two apart.
-                    int[] u1 = union(labels[0], a, b), u2 = union(labels[1], a, b);
-                    RigidTransform joint = refit(u1, u2, motions[count(labels, a) >= count(labels, b) ? a : b]);
-                    double[] rise = rises(labels, cost, stride, a, b, u1, u2, joint);
-                    if (rise != null && rise[0] < best) {
-                        best = rise[0];
+                    if (trial.rise < best) {
+                        best = trial.rise;
                         ba = a;
                         bb = b;
-                        bestMotion = joint;
+                        bestMotion = trial.joint;
                     }
                 }
             }
@@ -598,9 +603,41 @@ public final class GlobalRefinement {
             any = true;
             motions[bb] = bestMotion;
             for (int pose = 0; pose < 2; pose++) {
-                cost[pose] = costs(pose, motions, alive, labels[1 - pose]);
+                // the same matrix costs() would make now: only columns ba (dead: zero) and bb change
+                for (int i = 0, n = labels[pose].length; i < n; i++) {
+                    cost[pose][i * stride + ba] = 0;
+                }
+                column(pose, motions, bb, labels[1 - pose], cost[pose]);
+            }
+            for (int k = 1; k <= parts; k++) {
+                trials[Math.min(k, ba) * stride + Math.max(k, ba)] = null;
+                trials[Math.min(k, bb) * stride + Math.max(k, bb)] = null;
             }
         }
+    }
+
+    /** A pair's merge trial: the joint motion and the rise in cost, +infinity where the merge is ruled out. */
+    private static final class MergeTrial {
+        static final MergeTrial RULED_OUT = new MergeTrial(null, Double.POSITIVE_INFINITY);
+        final RigidTransform joint;
+        final double rise;
+
+        MergeTrial(RigidTransform joint, double rise) {
+            this.joint = joint;
+            this.rise = rise;
+        }
+    }
+
+    private MergeTrial trial(int[][] labels, double[][] cost, int stride, int a, int b, RigidTransform[] motions) {
+        if (!alike(labels[0], a, b, motions[a], motions[b]) || (linkRadius > 0 && !near(labels[0], a, b))) {
+            return MergeTrial.RULED_OUT;
+        }
+        // Pieces of one part, each fitted on its own, may disagree by a pixel: fit them
+        // together, and merge when the union costs little more than the two apart.
+        int[] u1 = union(labels[0], a, b), u2 = union(labels[1], a, b);
+        RigidTransform joint = refit(u1, u2, motions[count(labels, a) >= count(labels, b) ? a : b]);
+        double[] rise = rises(labels, cost, stride, a, b, u1, u2, joint);
+        return rise == null ? MergeTrial.RULED_OUT : new MergeTrial(joint, rise[0]);
     }
 
     /**
