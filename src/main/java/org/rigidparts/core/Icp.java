@@ -112,7 +112,14 @@ public final class Icp {
             bestError = err;
             best = next;
             current = next;
+            boolean settled = java.util.Arrays.equals(match, nextMatch);
             match = nextMatch;
+            if (settled && it < maxIterations) {
+                // The same association fits the same motion again, with no gain: the next round
+                // would end the loop. Counted as done, without its queries.
+                it++;
+                break;
+            }
         }
         // match is the association under best: the trimmed error needs no queries of its own
         double forward = trim > 0 ? trimmedForward(src, dst, best, match) : bestError;
