@@ -283,11 +283,12 @@ public final class GlobalRefinement {
         double[][] cost = new double[2][];
         for (int round = 0; round < MAX_ROUNDS; round++) {
             boolean changed = false;
+            int[] before = labels[1].clone(); // the pose-1 labelling leaves pose 2's labels alone
             for (int pose = 0; pose < 2; pose++) {
                 cost[pose] = costs(pose, t, alive, labels[1 - pose]);
                 changed |= label(pose, labels[pose], cost[pose], alive, parts);
             }
-            cost[0] = costs(0, t, alive, labels[1]);
+            recost(cost[0], t, alive, before, labels[1]);
             changed |= merge(labels, cost, alive, parts, mapping, t);
             changed |= dissolve(labels, alive, parts, mapping);
             if (changed) {
@@ -302,11 +303,12 @@ public final class GlobalRefinement {
                 break;
             }
         }
+        int[] before = labels[1].clone();
         for (int pose = 0; pose < 2; pose++) {
             cost[pose] = costs(pose, t, alive, labels[1 - pose]);
             label(pose, labels[pose], cost[pose], alive, parts);
         }
-        cost[0] = costs(0, t, alive, labels[1]);
+        recost(cost[0], t, alive, before, labels[1]);
         Result r = compact(labels, cost, t, alive, mapping, parts);
         // report the mapping of the labels given, through the label each one's largest piece kept
         int[] givenMapping = new int[given + 1];
@@ -445,6 +447,28 @@ public final class GlobalRefinement {
             }
         }
         return c;
+    }
+
+    /**
+     * Brings a pose-1 cost matrix made against pose-2 labels {@code before}
+     * up to date with {@code after}, the same motions: only the columns of
+     * parts that gained or lost a pose-2 point change, so only those are
+     * made again. The pose-2 labelling moves few points once a refinement
+     * settles, so most of the matrix stays.
+     */
+    private void recost(double[] cost0, RigidTransform[] t, boolean[] alive, int[] before, int[] after) {
+        boolean[] dirty = new boolean[t.length];
+        for (int j = 0; j < after.length; j++) {
+            if (before[j] != after[j]) {
+                dirty[Math.max(0, before[j])] = true;
+                dirty[Math.max(0, after[j])] = true;
+            }
+        }
+        for (int k = 1; k < t.length; k++) {
+            if (dirty[k] && alive[k]) {
+                column(0, t, k, after, cost0);
+            }
+        }
     }
 
     /** Fills column k of a cost matrix of {@link #costs}; each entry depends on part k alone. */
