@@ -562,14 +562,33 @@ final class IterativeSegmentation {
         return p;
     }
 
+    /** The grid of each pose at the grow radius, made at its first clustering instead of at each. */
+    private GridIndex growIndex1;
+    private GridIndex growIndex2;
+
+    private GridIndex growIndex(PointSet o) {
+        if (o == o1) {
+            if (growIndex1 == null) {
+                growIndex1 = new GridIndex(o1, Math.max(1.0, growRadius));
+            }
+            return growIndex1;
+        }
+        if (o == o2) {
+            if (growIndex2 == null) {
+                growIndex2 = new GridIndex(o2, Math.max(1.0, growRadius));
+            }
+            return growIndex2;
+        }
+        return new GridIndex(o, Math.max(1.0, growRadius));
+    }
+
     /** Unassigned points grouped into clusters of at least {@code min} points (thesis 4.2.6). */
     private List<int[]> clusters(PointSet o, int[] labels, int min) {
         boolean[] mask = new boolean[o.size()];
         for (int i = 0; i < mask.length; i++) {
             mask[i] = labels[i] == 0;
         }
-        RegionGrowing.Components c = RegionGrowing.grow(o, new GridIndex(o, Math.max(1.0, growRadius)), growRadius,
-                mask);
+        RegionGrowing.Components c = RegionGrowing.grow(o, growIndex(o), growRadius, mask);
         List<IntList> members = new ArrayList<>();
         for (int k = 0; k < c.count(); k++) {
             members.add(new IntList());
