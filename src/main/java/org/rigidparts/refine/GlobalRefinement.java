@@ -4,6 +4,7 @@ import java.util.Arrays;
 import org.rigidparts.core.CurveDistance;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.IntList;
+import org.rigidparts.core.MemoKey;
 import org.rigidparts.core.Neighbourhoods;
 import org.rigidparts.core.OppositePoints;
 import org.rigidparts.core.PointSet;
@@ -63,6 +64,16 @@ public final class GlobalRefinement {
      * A charged labelling's starts carry their charge, so they stay apart.
      */
     private final java.util.concurrent.ConcurrentHashMap<Start, Result> made;
+    /**
+     * The curves of parts' points made so far, by pose and members: the cost
+     * matrices of every round and of every refinement of the pair ask for the
+     * curves of the same parts again and again. Emptied once the curves in it
+     * hold {@link #CURVE_POINTS_KEPT} times the pair's points (about 80 bytes
+     * a point), so that its memory stays bounded.
+     */
+    private final java.util.concurrent.ConcurrentHashMap<MemoKey, CurveDistance> partCurves;
+    private final java.util.concurrent.atomic.AtomicLong partCurvePoints;
+    static final int CURVE_POINTS_KEPT = 32;
     private final PointSet[] poses;
     private final CurveDistance[] curves;
     private final Silhouette[] silhouettes;
@@ -113,12 +124,16 @@ public final class GlobalRefinement {
         this.hiddenCharge = HIDDEN;
         this.chargedLabels = false;
         this.made = new java.util.concurrent.ConcurrentHashMap<>();
+        this.partCurves = new java.util.concurrent.ConcurrentHashMap<>();
+        this.partCurvePoints = new java.util.concurrent.atomic.AtomicLong();
     }
 
     private GlobalRefinement(GlobalRefinement g, double hiddenCharge, boolean chargedLabels) {
         this.hiddenCharge = hiddenCharge;
         this.chargedLabels = chargedLabels;
         this.made = g.made;
+        this.partCurves = g.partCurves;
+        this.partCurvePoints = g.partCurvePoints;
         this.poses = g.poses;
         this.curves = g.curves;
         this.silhouettes = g.silhouettes;
@@ -503,7 +518,22 @@ public final class GlobalRefinement {
 
     private CurveDistance curveOf(int pose, int[] labels, int k) {
         int[] m = IntList.indicesOf(labels, k);
-        return m.length == 0 ? null : curves[pose].subset(m);
+        return m.length == 0 ? null : partCurve(pose, m);
+    }
+
+    /** The curve of these points of a pose, {@code members} ascending, from the memo when made before. */
+    private CurveDistance partCurve(int pose, int[] m) {
+        MemoKey key = new MemoKey(new int[][] {m}, pose);
+        CurveDistance c = partCurves.get(key);
+        if (c == null) {
+            c = curves[pose].subset(m);
+            if (partCurvePoints.addAndGet(m.length) > (long) CURVE_POINTS_KEPT * (poses[0].size() + poses[1].size())) {
+                partCurves.clear();
+                partCurvePoints.set(m.length);
+            }
+            partCurves.putIfAbsent(key, c);
+        }
+        return c;
     }
 
     private double cost(CurveDistance target, double x, double y, RigidTransform m) {
@@ -755,7 +785,7 @@ public final class GlobalRefinement {
             Arrays.fill(c, 1);
             return c;
         }
-        CurveDistance target = curves[1 - pose].subset(other);
+        CurveDistance target = partCurve(1 - pose, other);
         PointSet p = poses[pose];
         for (int k = 0; k < own.length; k++) {
             c[k] = cost(target, p.x(own[k]), p.y(own[k]), m);
@@ -816,7 +846,7 @@ public final class GlobalRefinement {
         if (m1.length < 2 || m2.length < 2) {
             return start;
         }
-        CurveDistance ca = curves[0].subset(m1), cb = curves[1].subset(m2);
+        CurveDistance ca = partCurve(0, m1), cb = partCurve(1, m2);
         PointSet a = ca.points(), b = cb.points();
         int n = m1.length + m2.length;
         double[] ax = new double[n], ay = new double[n], bx = new double[n], by = new double[n], w = new double[n];
