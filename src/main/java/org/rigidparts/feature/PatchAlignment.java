@@ -7,6 +7,7 @@ import org.rigidparts.core.Icp;
 import org.rigidparts.core.IntList;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.RigidTransform;
+import org.rigidparts.core.Select;
 
 /**
  * Motion hypotheses for the largest rigid part that need no descriptor match
@@ -57,6 +58,10 @@ final class PatchAlignment {
         int[][] patches = new int[seeds.length][];
         Arrays.fill(cost, Double.POSITIVE_INFINITY);
         double tau2 = tau * tau;
+        // Only the KEPT cheapest slots are handed on, and the KEPT-th cheapest cost of the slots
+        // never rises: a hypothesis dearer than it cannot be handed on, nor can its place in its
+        // seed's slots change which are, so its score ends there.
+        double handedOn = handedOnBound(cost);
         for (int s = 0; s < seeds.length; s++) {
             int i = seeds[s];
             int[] patch = patch(src, i);
@@ -69,15 +74,16 @@ final class PatchAlignment {
                     double tx = dst.points.x(j) - (c * px - sn * py), ty = dst.points.y(j) - (sn * px + c * py);
                     double worst = cost[s * PER_SEED + PER_SEED - 1];
                     double sum = 0;
-                    for (int k = 0; k < patch.length && sum < worst; k++) {
+                    for (int k = 0; k < patch.length && sum < worst && sum <= handedOn; k++) {
                         double x = src.points.x(patch[k]), y = src.points.y(patch[k]);
                         double mx = c * x - sn * y + tx, my = sn * x + c * y + ty;
                         int q = dst.index.nearestWithin(mx, my, tau);
                         double dx = q < 0 ? 0 : dst.points.x(q) - mx, dy = q < 0 ? 0 : dst.points.y(q) - my;
                         sum += q < 0 ? tau2 : Math.min(dx * dx + dy * dy, tau2);
                     }
-                    if (sum < worst) {
+                    if (sum < worst && sum <= handedOn) {
                         insert(cost, hyp, s * PER_SEED, sum, new RigidTransform(angle, tx, ty));
+                        handedOn = handedOnBound(cost);
                     }
                 }
             }
@@ -98,6 +104,11 @@ final class PatchAlignment {
             out.add(icp.register(patch, dst.points, dst.index, hyp[slot]).transform());
         }
         return out;
+    }
+
+    /** The KEPT-th cheapest cost among the slots, +infinity while fewer than KEPT slots hold one. */
+    private static double handedOnBound(double[] cost) {
+        return cost.length < KEPT ? Double.POSITIVE_INFINITY : Select.kth(cost.clone(), KEPT - 1);
     }
 
     /** Keeps the PER_SEED cheapest hypotheses of a seed in order. */
