@@ -189,7 +189,7 @@ final class IterativeSegmentation {
         DistanceTable distances;
         boolean distancesTried;
         /** Every search made so far, by its inputs; runs side by side share it. */
-        final java.util.concurrent.ConcurrentHashMap<SearchKey, Remembered> searches =
+        final java.util.concurrent.ConcurrentHashMap<MemoKey, Remembered> searches =
                 new java.util.concurrent.ConcurrentHashMap<>();
         /**
          * Every joint rotation made so far, by its inputs: runs that find the same parent and
@@ -221,7 +221,8 @@ final class IterativeSegmentation {
      * memo.
      */
     private Search remembered(int[] cand1, int[] cand2, CountingRandom rng, boolean first) {
-        SearchKey key = new SearchKey(cand1, cand2, rng.draws());
+        // the candidates and how many draws the run's generator had made (exact as a double below 2^53)
+        MemoKey key = new MemoKey(new int[][] {cand1, cand2}, (double) rng.draws());
         Remembered known = shared.searches.get(key);
         if (known != null) {
             rng.skip(known.draws);
@@ -231,37 +232,6 @@ final class IterativeSegmentation {
         Search search = search(cand1, cand2, rng, first);
         shared.searches.putIfAbsent(key, new Remembered(search, rng.draws() - before));
         return search;
-    }
-
-    /** A search's inputs: the candidates and how many draws the run's generator had made. */
-    private static final class SearchKey {
-        private final int[] cand1;
-        private final int[] cand2;
-        private final long draws;
-        private final int hash;
-
-        SearchKey(int[] cand1, int[] cand2, long draws) {
-            this.cand1 = cand1;
-            this.cand2 = cand2;
-            this.draws = draws;
-            this.hash = 31 * (31 * java.util.Arrays.hashCode(cand1) + java.util.Arrays.hashCode(cand2))
-                    + Long.hashCode(draws);
-        }
-
-        @Override
-        public int hashCode() {
-            return hash;
-        }
-
-        @Override
-        public boolean equals(Object o) {
-            if (!(o instanceof SearchKey)) {
-                return false;
-            }
-            SearchKey k = (SearchKey) o;
-            return draws == k.draws && java.util.Arrays.equals(cand1, k.cand1)
-                    && java.util.Arrays.equals(cand2, k.cand2);
-        }
     }
 
     private static final class Remembered {

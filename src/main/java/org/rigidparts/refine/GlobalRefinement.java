@@ -63,7 +63,7 @@ public final class GlobalRefinement {
      * labelling, and the second search meets most of the first one's starts.
      * A charged labelling's starts carry their charge, so they stay apart.
      */
-    private final java.util.concurrent.ConcurrentHashMap<Start, Result> made;
+    private final java.util.concurrent.ConcurrentHashMap<MemoKey, Result> made;
     /**
      * The curves of parts' points made so far, by pose and members: the cost
      * matrices of every round and of every refinement of the pair ask for the
@@ -116,7 +116,7 @@ public final class GlobalRefinement {
                     ? OppositePoints.find(poses[pose], silhouettes[pose], 1.5 * reach, linkRadius)
                     : null;
         }
-        this.thickness = medianChord();
+        this.thickness = UnlinkedSets.medianChord(poses, opposite);
         this.tau = tau;
         this.smoothing = smoothing;
         this.mergeCost = mergeCost;
@@ -231,7 +231,7 @@ public final class GlobalRefinement {
      * @param motions initial motion of each label, index 0 unused
      */
     public Result refine(int[] labels1, int[] labels2, RigidTransform[] motions) {
-        Start start = new Start(labels1, labels2, motions, chargedLabels ? hiddenCharge : Double.NaN);
+        MemoKey start = start(labels1, labels2, motions, chargedLabels ? hiddenCharge : Double.NaN);
         Result known = made.get(start);
         if (known == null) {
             known = refineFrom(labels1, labels2, motions);
@@ -240,43 +240,21 @@ public final class GlobalRefinement {
         return known.hiddenCharge == hiddenCharge ? known : known.chargedAt(hiddenCharge);
     }
 
-    /** What a refinement starts from; the arrays are copied, so later changes by the caller do not reach it. */
-    private static final class Start {
-        private final int[] labels1;
-        private final int[] labels2;
-        private final double[] motions;
-        private final int hash;
-
-        Start(int[] labels1, int[] labels2, RigidTransform[] motions, double charge) {
-            this.labels1 = labels1.clone();
-            this.labels2 = labels2.clone();
-            this.motions = new double[3 * motions.length + 1];
-            this.motions[3 * motions.length] = charge;
-            for (int k = 0; k < motions.length; k++) {
-                RigidTransform m = motions[k];
-                this.motions[3 * k] = m == null ? Double.NaN : m.angle();
-                this.motions[3 * k + 1] = m == null ? Double.NaN : m.tx();
-                this.motions[3 * k + 2] = m == null ? Double.NaN : m.ty();
-            }
-            this.hash = 31 * (31 * Arrays.hashCode(this.labels1) + Arrays.hashCode(this.labels2))
-                    + Arrays.hashCode(this.motions);
+    /**
+     * What a refinement starts from: the labels, each motion (NaN for a
+     * missing one) and the labelling's charge (NaN for whole points). The
+     * key copies the arrays, so later changes by the caller do not reach it.
+     */
+    private static MemoKey start(int[] labels1, int[] labels2, RigidTransform[] motions, double charge) {
+        double[] v = new double[3 * motions.length + 1];
+        v[3 * motions.length] = charge;
+        for (int k = 0; k < motions.length; k++) {
+            RigidTransform m = motions[k];
+            v[3 * k] = m == null ? Double.NaN : m.angle();
+            v[3 * k + 1] = m == null ? Double.NaN : m.tx();
+            v[3 * k + 2] = m == null ? Double.NaN : m.ty();
         }
-
-        @Override
-        public int hashCode() {
-            return hash;
-        }
-
-        @Override
-        public boolean equals(Object o) {
-            if (!(o instanceof Start)) {
-                return false;
-            }
-            Start s = (Start) o;
-            // Arrays.equals on doubles compares bits, so the NaN of a missing motion equals itself
-            return Arrays.equals(labels1, s.labels1) && Arrays.equals(labels2, s.labels2)
-                    && Arrays.equals(motions, s.motions);
-        }
+        return new MemoKey(new int[][] {labels1, labels2}, v);
     }
 
     private Result refineFrom(int[] labels1, int[] labels2, RigidTransform[] motions) {
@@ -974,110 +952,9 @@ public final class GlobalRefinement {
     /** Below this disagreement at their contact, in taus, two touching parts' motions always count as linked. */
     static final double JOINT_AGREEMENT = 2;
 
-    /**
-     * How many sets of parts, beyond one, no joint links to each other. Two
-     * parts that touch along the hull in either pose count as linked when
-     * their motions could share a joint there: some point of their contact
-     * lies within a limb's thickness of the point the two motions move alike
-     * (or the motions agree there within JOINT_AGREEMENT taus). Touching
-     * limbs need no joint between them; but every part of an articulated
-     * object is linked to the rest, and a limb matched to its mirror-image
-     * twin (a left arm to the right one) moves its contact with the body to
-     * the far side of the body. Refined from the ground truth, 88 of the 90
-     * benchmark pairs come out as one set.
-     */
+    /** See {@link UnlinkedSets#count}. */
     private int unlinkedSets(int[][] labels, RigidTransform[] t, boolean[] alive, int parts) {
-        if (thickness <= 0) {
-            // no chord across the inside: no measure of how far a contact may lie from its joint
-            return 0;
-        }
-        int stride = parts + 1;
-        double[] least = new double[stride * stride];
-        Arrays.fill(least, Double.NaN);
-        for (int pose = 0; pose < 2; pose++) {
-            int[][] nb = neighbours[pose];
-            PointSet p = poses[pose];
-            for (int i = 0; i < labels[pose].length; i++) {
-                int a = labels[pose][i];
-                for (int j : nb[i]) {
-                    int b = labels[pose][j];
-                    if (a == b || a <= 0 || b <= 0 || !alive[a] || !alive[b]) {
-                        continue;
-                    }
-                    double x = p.x(i), y = p.y(i), d;
-                    if (pose == 0) {
-                        d = Math.hypot(t[a].applyX(x, y) - t[b].applyX(x, y), t[a].applyY(x, y) - t[b].applyY(x, y));
-                    } else {
-                        RigidTransform ia = t[a].inverse(), ib = t[b].inverse();
-                        d = Math.hypot(ia.applyX(x, y) - ib.applyX(x, y), ia.applyY(x, y) - ib.applyY(x, y));
-                    }
-                    int lo = Math.min(a, b), hi = Math.max(a, b);
-                    double old = least[lo * stride + hi];
-                    if (Double.isNaN(old) || d < old) {
-                        least[lo * stride + hi] = d;
-                    }
-                }
-            }
-        }
-        // the parts that joints link, as sets (union-find over the parts)
-        int[] root = new int[stride];
-        for (int k = 0; k < stride; k++) {
-            root[k] = k;
-        }
-        for (int a = 1; a <= parts; a++) {
-            for (int b = a + 1; b <= parts; b++) {
-                double d = least[a * stride + b];
-                if (Double.isNaN(d)) {
-                    continue;
-                }
-                double turn = Math.abs(t[b].inverse().after(t[a]).angle());
-                // a point at distance e from the joint moves by 2 e sin(turn / 2) between the two motions
-                double allowed = Math.max(JOINT_AGREEMENT * tau, 2 * Math.sin(turn / 2) * thickness);
-                if (d <= allowed) {
-                    root[find(root, a)] = find(root, b);
-                }
-            }
-        }
-        int sets = 0;
-        for (int k = 1; k <= parts; k++) {
-            sets += alive[k] && find(root, k) == k ? 1 : 0;
-        }
-        return Math.max(0, sets - 1);
-    }
-
-    private static int find(int[] root, int k) {
-        while (root[k] != k) {
-            root[k] = root[root[k]];
-            k = root[k];
-        }
-        return k;
-    }
-
-    /** Median length of the chords between opposite points in both poses, px; 0 when there are none. */
-    private double medianChord() {
-        int count = 0;
-        for (int pose = 0; pose < 2; pose++) {
-            count += poses[pose].size();
-        }
-        double[] c = new double[count];
-        int n = 0;
-        for (int pose = 0; pose < 2; pose++) {
-            if (opposite[pose] == null) {
-                continue;
-            }
-            PointSet p = poses[pose];
-            for (int i = 0; i < p.size(); i++) {
-                int j = opposite[pose][i];
-                if (j >= 0) {
-                    c[n++] = Math.hypot(p.x(i) - p.x(j), p.y(i) - p.y(j));
-                }
-            }
-        }
-        if (n == 0) {
-            return 0;
-        }
-        Arrays.sort(c, 0, n);
-        return c[n / 2];
+        return UnlinkedSets.count(labels, t, alive, parts, poses, neighbours, thickness, JOINT_AGREEMENT * tau);
     }
 
     /** The smoothing term of a labelling: for each point, the share of its neighbours with another label. */
