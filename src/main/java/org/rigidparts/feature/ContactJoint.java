@@ -72,4 +72,34 @@ final class ContactJoint {
         out.sort((a, b) -> Double.compare(b[2], a[2]));
         return out;
     }
+
+    /**
+     * The part that most pose-1 points within {@code radius} of a new part's
+     * points belong to, as {x, y, label}: the mean of those points, and the
+     * label; null when the new part touches no other.
+     */
+    static double[] withNeighbour(PointSet o1, int[] labels1, int[] members, int self,
+            double radius) {
+        PointSet part = o1.subset(members);
+        GridIndex index = new GridIndex(part, Math.max(1.0, radius));
+        java.util.Map<Integer, double[]> sums = new java.util.TreeMap<>();
+        for (int i = 0; i < o1.size(); i++) {
+            int l = labels1[i];
+            if (l > 0 && l != self && index.anyWithin(o1.x(i), o1.y(i), radius)) {
+                double[] sum = sums.computeIfAbsent(l, k -> new double[3]);
+                sum[0] += o1.x(i);
+                sum[1] += o1.y(i);
+                sum[2]++;
+            }
+        }
+        double[] best = null;
+        int label = 0;
+        for (java.util.Map.Entry<Integer, double[]> e : sums.entrySet()) {
+            if (best == null || e.getValue()[2] > best[2]) {
+                best = e.getValue();
+                label = e.getKey();
+            }
+        }
+        return best == null ? null : new double[] {best[0] / best[2], best[1] / best[2], label};
+    }
 }

@@ -403,7 +403,7 @@ public final class FeaturePipeline {
             final StageTimer own = new StageTimer(timer.cancelOnly());
             jobs.add(() -> alternative(g, o1, o2, d1, d2, options, r, scale, own, shared, variant));
         }
-        return sideBySide(jobs, threads).toArray(new Refined[0]);
+        return Jobs.sideBySide(jobs, threads).toArray(new Refined[0]);
     }
 
     /**
@@ -435,7 +435,7 @@ public final class FeaturePipeline {
         }
         List<Refined> all = new ArrayList<>(pool);
         Refined best = null;
-        for (Refined run : threads > 1 ? sideBySide(jobs, threads) : inOrder(jobs)) {
+        for (Refined run : threads > 1 ? Jobs.sideBySide(jobs, threads) : Jobs.inOrder(jobs)) {
             if (run == null) {
                 break; // RANSAC had no more runners-up
             }
@@ -446,49 +446,6 @@ public final class FeaturePipeline {
         }
         best = reseeded(o1, o2, d1, d2, best, options, r, scale, timer, shared, all, true);
         return finished(o1, o2, d1, d2, fused(o1, best, all, options, r), options, r, scale, tau, timer, shared);
-    }
-
-    /** The results of the jobs, run one after the other on this thread. */
-    private static List<Refined> inOrder(List<java.util.concurrent.Callable<Refined>> jobs) {
-        List<Refined> out = new ArrayList<>();
-        for (java.util.concurrent.Callable<Refined> job : jobs) {
-            try {
-                out.add(job.call());
-            } catch (RuntimeException e) {
-                throw e;
-            } catch (Exception e) {
-                throw new IllegalStateException(e);
-            }
-        }
-        return out;
-    }
-
-    /** The results of the jobs in their order, run on that many threads. */
-    private static List<Refined> sideBySide(List<java.util.concurrent.Callable<Refined>> jobs, int threads) {
-        java.util.concurrent.ExecutorService pool = java.util.concurrent.Executors.newFixedThreadPool(threads, job -> {
-            Thread t = new Thread(job, "rigid-parts search");
-            t.setDaemon(true);
-            return t;
-        });
-        try {
-            List<java.util.concurrent.Future<Refined>> pending = new ArrayList<>();
-            for (java.util.concurrent.Callable<Refined> job : jobs) {
-                pending.add(pool.submit(job));
-            }
-            List<Refined> out = new ArrayList<>();
-            for (java.util.concurrent.Future<Refined> f : pending) {
-                out.add(f.get());
-            }
-            return out;
-        } catch (java.util.concurrent.ExecutionException e) {
-            Throwable cause = e.getCause();
-            throw cause instanceof RuntimeException ? (RuntimeException) cause : new IllegalStateException(cause);
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new org.rigidparts.core.CancelledException();
-        } finally {
-            pool.shutdownNow();
-        }
     }
 
     private static Refined alternative(GlobalRefinement g, PointSet o1, PointSet o2, Descriptors d1,
@@ -548,7 +505,7 @@ public final class FeaturePipeline {
                 }
             }
             // runs that only read what the first run left: side by side they give the same result
-            for (Refined other : threads > 1 ? sideBySide(jobs, threads) : inOrder(jobs)) {
+            for (Refined other : threads > 1 ? Jobs.sideBySide(jobs, threads) : Jobs.inOrder(jobs)) {
                 pool.add(other);
                 if (other.result.energy < best.result.energy) {
                     best = other;
@@ -714,7 +671,7 @@ public final class FeaturePipeline {
             links.add(new int[] {parent, added});
             at.add(joint);
         } else {
-            double[] contact = contactWithNeighbour(o1, l1, members1, added, adjacency);
+            double[] contact = ContactJoint.withNeighbour(o1, l1, members1, added, adjacency);
             if (contact != null) {
                 links.add(new int[] {(int) contact[2], added});
                 at.add(new double[] {contact[0], contact[1], contact[0], contact[1]});
@@ -815,7 +772,7 @@ public final class FeaturePipeline {
         List<int[]> links = new ArrayList<>(found.links);
         List<double[]> at = found.jointPositions();
         for (int p = 1; p <= extra; p++) {
-            double[] contact = contactWithNeighbour(o1, l1, prop.pieces.get(p), parts + p, adjacency);
+            double[] contact = ContactJoint.withNeighbour(o1, l1, prop.pieces.get(p), parts + p, adjacency);
             if (contact != null) {
                 links.add(new int[] {(int) contact[2], parts + p});
                 at.add(new double[] {contact[0], contact[1], contact[0], contact[1]});
@@ -876,36 +833,6 @@ public final class FeaturePipeline {
 
     /** Only parts with fewer pose-1 points than this share of the median part are tested for a hinge. */
     static final double HINGE_SHARE = 1.0;
-
-    /**
-     * The part that most pose-1 points within {@code radius} of a new part's
-     * points belong to, as {x, y, label}: the mean of those points, and the
-     * label; null when the new part touches no other.
-     */
-    private static double[] contactWithNeighbour(PointSet o1, int[] labels1, int[] members, int self,
-            double radius) {
-        PointSet part = o1.subset(members);
-        GridIndex index = new GridIndex(part, Math.max(1.0, radius));
-        java.util.Map<Integer, double[]> sums = new java.util.TreeMap<>();
-        for (int i = 0; i < o1.size(); i++) {
-            int l = labels1[i];
-            if (l > 0 && l != self && index.anyWithin(o1.x(i), o1.y(i), radius)) {
-                double[] sum = sums.computeIfAbsent(l, k -> new double[3]);
-                sum[0] += o1.x(i);
-                sum[1] += o1.y(i);
-                sum[2]++;
-            }
-        }
-        double[] best = null;
-        int label = 0;
-        for (java.util.Map.Entry<Integer, double[]> e : sums.entrySet()) {
-            if (best == null || e.getValue()[2] > best[2]) {
-                best = e.getValue();
-                label = e.getKey();
-            }
-        }
-        return best == null ? null : new double[] {best[0] / best[2], best[1] / best[2], label};
-    }
 
     /**
      * The refinement once more, on every cleaned point: the working points'
