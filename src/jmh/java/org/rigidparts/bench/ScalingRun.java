@@ -26,55 +26,60 @@ import org.rigidparts.generate.LargeHull;
  * run. Run at -Xmx512m, so that finishing at all shows the 512 MB limit holds.
  * Writes docs/images/scaling.png (with ImageJ's Plot) and rewrites the
  * marked tables in docs/benchmarks.md, the JMH one from its CSV results.
+ * Each pipeline is measured in a JVM of its own (started with the same
+ * class path), so that neither runs on code compiled for the other.
  *
- * <p>Arguments: the JMH CSV file (may be missing) and the docs folder.
+ * <p>Arguments: the JMH CSV file (may be missing) and the docs folder; or
+ * {@code --measure METHOD}, the child run of one pipeline.
  */
 public final class ScalingRun {
     static final int[] SIZES = {1000, 2000, 5000, 10000, 20000, 50000, 100000, 200000};
-    static final int RUNS = 3;
-    /** Runs of each pipeline on the smallest pair before any is measured. */
+    static final int RUNS = 5;
+    /**
+     * Runs of each pipeline on the smallest pair before any is measured, and
+     * seconds at least: ten runs of the linear one take half a second, too
+     * little for the JIT to finish compiling it.
+     */
     static final int WARM_UP = 10;
+    static final int WARM_UP_SECONDS = 20;
 
     private ScalingRun() {
     }
 
-    public static void main(String[] args) throws IOException {
+    public static void main(String[] args) throws IOException, InterruptedException {
+        if (args.length == 2 && args[0].equals("--measure")) {
+            measure(Method.parse(args[1]));
+            return;
+        }
         File jmhCsv = new File(args[0]);
         File docs = new File(args[1]);
         Method[] methods = {Method.FEATURE, Method.LINEAR};
         double[][] millis = new double[methods.length][SIZES.length];
         double[][] heapMb = new double[methods.length][SIZES.length];
         int[] points = new int[SIZES.length];
-        SegmentationOptions options = SegmentationOptions.defaults();
-        // One warm-up run per size leaves the smallest, measured first, on code the JIT has not
-        // compiled yet: warm both pipelines up on it first, so that its time is warm like the rest.
-        LargeHull.Pose2D[] first = LargeHull.puppetPair(SIZES[0]);
-        for (int k = 0; k < WARM_UP; k++) {
-            for (Method m : methods) {
-                RigidParts.segment(first[0].points, first[1].points, m, options);
-            }
-        }
-        for (int s = 0; s < SIZES.length; s++) {
-            LargeHull.Pose2D[] pair = LargeHull.puppetPair(SIZES[s]);
-            PointSet a = pair[0].points, b = pair[1].points;
-            points[s] = Math.max(a.size(), b.size());
-            for (int m = 0; m < methods.length; m++) {
-                RigidParts.segment(a, b, methods[m], options); // warm-up
-                double[] t = new double[RUNS];
-                long peak = 0;
-                for (int k = 0; k < RUNS; k++) {
-                    System.gc();
-                    resetPeaks();
-                    long t0 = System.nanoTime();
-                    RigidParts.segment(a, b, methods[m], options);
-                    t[k] = (System.nanoTime() - t0) / 1e6;
-                    peak = Math.max(peak, peakHeap());
+        // Each pipeline in a JVM of its own, as JMH forks: run in one JVM after the feature
+        // pipeline, the linear one ran on code the JIT had compiled for the other's profile, and
+        // its step from 1,000 to 2,000 points read 3.1 to 4.3 times in runs of the same code.
+        for (int m = 0; m < methods.length; m++) {
+            Process p = new ProcessBuilder(new File(System.getProperty("java.home"), "bin/java").getPath(),
+                    "-Xmx512m", "-Djava.awt.headless=true", "-cp", System.getProperty("java.class.path"),
+                    ScalingRun.class.getName(), "--measure", methods[m].key())
+                    .redirectErrorStream(true).start();
+            java.io.BufferedReader out = new java.io.BufferedReader(
+                    new java.io.InputStreamReader(p.getInputStream(), StandardCharsets.UTF_8));
+            int s = 0;
+            for (String line; (line = out.readLine()) != null;) {
+                System.out.println(line);
+                String[] f = line.split(" ");
+                if (f.length == 4 && f[0].equals(methods[m].key())) {
+                    points[s] = Integer.parseInt(f[1]);
+                    millis[m][s] = Double.parseDouble(f[2]);
+                    heapMb[m][s++] = Double.parseDouble(f[3]);
                 }
-                Arrays.sort(t);
-                millis[m][s] = t[RUNS / 2];
-                heapMb[m][s] = peak / (1024.0 * 1024.0);
-                System.out.printf(Locale.ROOT, "%s %d points: %.1f ms, peak heap %.0f MB%n", methods[m].key(),
-                        points[s], millis[m][s], heapMb[m][s]);
+            }
+            if (p.waitFor() != 0 || s != SIZES.length) {
+                throw new IllegalStateException("the scaling run of the " + methods[m].key()
+                        + " pipeline failed (exit " + p.exitValue() + ", " + s + " of " + SIZES.length + " sizes)");
             }
         }
         plot(points, millis, methods, new File(docs, "images/scaling.png"));
@@ -85,6 +90,36 @@ public final class ScalingRun {
             text = replace(text, "jmh", JmhTable.markdown(jmhCsv));
         }
         Files.write(md.toPath(), text.getBytes(StandardCharsets.UTF_8));
+    }
+
+    /** One pipeline at every size, in this JVM; prints a line "method points millis heapMB" per size. */
+    private static void measure(Method method) {
+        SegmentationOptions options = SegmentationOptions.defaults();
+        // One warm-up run per size leaves the smallest, measured first, on code the JIT has not
+        // compiled yet: warm up on it first, so that its time is warm like the rest.
+        LargeHull.Pose2D[] first = LargeHull.puppetPair(SIZES[0]);
+        long warmUntil = System.nanoTime() + WARM_UP_SECONDS * 1_000_000_000L;
+        for (int k = 0; k < WARM_UP || System.nanoTime() < warmUntil; k++) {
+            RigidParts.segment(first[0].points, first[1].points, method, options);
+        }
+        for (int size : SIZES) {
+            LargeHull.Pose2D[] pair = LargeHull.puppetPair(size);
+            PointSet a = pair[0].points, b = pair[1].points;
+            RigidParts.segment(a, b, method, options); // warm-up
+            double[] t = new double[RUNS];
+            long peak = 0;
+            for (int k = 0; k < RUNS; k++) {
+                System.gc();
+                resetPeaks();
+                long t0 = System.nanoTime();
+                RigidParts.segment(a, b, method, options);
+                t[k] = (System.nanoTime() - t0) / 1e6;
+                peak = Math.max(peak, peakHeap());
+            }
+            Arrays.sort(t);
+            System.out.printf(Locale.ROOT, "%s %d %.3f %.3f%n", method.key(), Math.max(a.size(), b.size()),
+                    t[RUNS / 2], peak / (1024.0 * 1024.0));
+        }
     }
 
     private static void resetPeaks() {
@@ -114,8 +149,8 @@ public final class ScalingRun {
 
     private static String scalingTable(int[] points, double[][] millis, double[][] heapMb, Method[] methods) {
         StringBuilder b = new StringBuilder();
-        b.append("Measured by `ScalingRun` (").append(machine()).append(", -Xmx512m; median of ").append(RUNS)
-                .append(" warm runs, one thread).\n\n");
+        b.append("Measured by `ScalingRun` (").append(machine()).append(", -Xmx512m; each pipeline in a JVM of its ")
+                .append("own, median of ").append(RUNS).append(" warm runs, one thread).\n\n");
         b.append("| points per pose |");
         for (Method m : methods) {
             b.append(' ').append(m.key()).append(" ms | ×/doubling | peak heap MB |");
