@@ -18,7 +18,11 @@ public final class FeatureMatcher {
      */
     public static Correspondences reciprocal(double[] f1, int[] cand1, double[] f2, int[] cand2, int bins,
             HistogramDistance distance) {
-        return reciprocal(cand1, cand2, (a, b) -> distance.between(f1, a * bins, f2, b * bins, bins));
+        long[] used1 = HistogramDistance.usedBins(f1, bins), used2 = HistogramDistance.usedBins(f2, bins);
+        if (used1 == null) {
+            return reciprocal(cand1, cand2, (a, b) -> distance.between(f1, a * bins, f2, b * bins, bins));
+        }
+        return reciprocal(cand1, cand2, (a, b) -> distance.between(f1, a * bins, f2, b * bins, used1[a] | used2[b]));
     }
 
     /** The distance between pose-1 point a and pose-2 point b. */

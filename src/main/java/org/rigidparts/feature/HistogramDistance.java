@@ -48,6 +48,70 @@ public enum HistogramDistance {
         }
     }
 
+    /**
+     * The bins in use of each histogram, bit k for bin k, or null when a
+     * histogram has more than 64 bins. A bin empty in both histograms adds
+     * exactly zero to each distance (0 for L2 and chi-square, (1 - 1) ln 1
+     * for KL), so {@link #between(double[], int, double[], int, long)} skips
+     * it; a third to a half of the bins of a typical histogram are in use.
+     */
+    public static long[] usedBins(double[] histograms, int bins) {
+        if (bins > 64) {
+            return null;
+        }
+        int n = histograms.length / bins;
+        long[] used = new long[n];
+        for (int i = 0; i < n; i++) {
+            long m = 0;
+            for (int k = 0; k < bins; k++) {
+                if (histograms[i * bins + k] != 0) {
+                    m |= 1L << k;
+                }
+            }
+            used[i] = m;
+        }
+        return used;
+    }
+
+    /**
+     * The same number as {@link #between(double[], int, double[], int, int)}
+     * to the bit: the bins set in {@code used} (the union of both
+     * histograms' {@link #usedBins}) are summed in the same order, and the
+     * bins left out add exactly zero, which leaves a sum of non-negative
+     * terms unchanged.
+     */
+    public double between(double[] a, int offA, double[] b, int offB, long used) {
+        double s = 0;
+        switch (this) {
+            case L2:
+                for (long m = used; m != 0; m &= m - 1) {
+                    int k = Long.numberOfTrailingZeros(m);
+                    double d = a[offA + k] - b[offB + k];
+                    s += d * d;
+                }
+                return s;
+            case CHI_SQUARE:
+                for (long m = used; m != 0; m &= m - 1) {
+                    int k = Long.numberOfTrailingZeros(m);
+                    double x = a[offA + k], y = b[offB + k];
+                    double d = x - y;
+                    double sum = x + y;
+                    s += d * d / (sum == 0 ? 1 : sum);
+                }
+                return s;
+            case KL:
+                for (long m = used; m != 0; m &= m - 1) {
+                    int k = Long.numberOfTrailingZeros(m);
+                    double x = a[offA + k], y = b[offB + k];
+                    double xs = x == 0 ? 1 : x, ys = y == 0 ? 1 : y;
+                    s += (xs - ys) * Math.log(xs / ys);
+                }
+                return s;
+            default:
+                throw new IllegalStateException();
+        }
+    }
+
     public static HistogramDistance parse(String s) {
         switch (s.toUpperCase(java.util.Locale.ROOT).replace("-", "").replace("_", "")) {
             case "L2":

@@ -33,6 +33,29 @@ class HistogramDistanceTest {
     }
 
     @Test
+    void skippingBinsEmptyInBothGivesTheSameNumberToTheBit() {
+        java.util.Random r = new java.util.Random(5);
+        int bins = 25, n = 40;
+        double[] h = new double[n * bins];
+        for (int i = 0; i < h.length; i++) {
+            // sparse, as FPFH histograms are: most bins empty, the rest in percent
+            h[i] = r.nextDouble() < 0.6 ? 0 : 100 * r.nextDouble();
+        }
+        long[] used = HistogramDistance.usedBins(h, bins);
+        for (HistogramDistance d : HistogramDistance.values()) {
+            for (int a = 0; a < n; a++) {
+                for (int b = 0; b < n; b++) {
+                    double full = d.between(h, a * bins, h, b * bins, bins);
+                    double skipped = d.between(h, a * bins, h, b * bins, used[a] | used[b]);
+                    assertEquals(Double.doubleToRawLongBits(full), Double.doubleToRawLongBits(skipped),
+                            d + " " + a + " " + b);
+                }
+            }
+        }
+        assertEquals(null, HistogramDistance.usedBins(new double[65], 65), "no mask beyond 64 bins");
+    }
+
+    @Test
     void parsesTheNamesOfTheThesis() {
         assertEquals(HistogramDistance.L2, HistogramDistance.parse("Euclidean"));
         assertEquals(HistogramDistance.CHI_SQUARE, HistogramDistance.parse("chi2"));
