@@ -24,28 +24,39 @@ public enum HistogramDistance {
         switch (this) {
             case L2:
                 for (int k = 0; k < bins; k++) {
-                    double d = a[offA + k] - b[offB + k];
-                    s += d * d;
+                    s += l2(a[offA + k], b[offB + k]);
                 }
                 return s;
             case CHI_SQUARE:
                 for (int k = 0; k < bins; k++) {
-                    double x = a[offA + k], y = b[offB + k];
-                    double d = x - y;
-                    double sum = x + y;
-                    s += d * d / (sum == 0 ? 1 : sum);
+                    s += chiSquare(a[offA + k], b[offB + k]);
                 }
                 return s;
             case KL:
                 for (int k = 0; k < bins; k++) {
-                    double x = a[offA + k], y = b[offB + k];
-                    double xs = x == 0 ? 1 : x, ys = y == 0 ? 1 : y;
-                    s += (xs - ys) * Math.log(xs / ys);
+                    s += kl(a[offA + k], b[offB + k]);
                 }
                 return s;
             default:
                 throw new IllegalStateException();
         }
+    }
+
+    private static double l2(double x, double y) {
+        double d = x - y;
+        return d * d;
+    }
+
+    /** An empty denominator is replaced by 1. */
+    private static double chiSquare(double x, double y) {
+        double d = x - y;
+        double sum = x + y;
+        return d * d / (sum == 0 ? 1 : sum);
+    }
+
+    private static double kl(double x, double y) {
+        double xs = x == 0 ? 1 : x, ys = y == 0 ? 1 : y;
+        return (xs - ys) * Math.log(xs / ys);
     }
 
     /**
@@ -86,25 +97,19 @@ public enum HistogramDistance {
             case L2:
                 for (long m = used; m != 0; m &= m - 1) {
                     int k = Long.numberOfTrailingZeros(m);
-                    double d = a[offA + k] - b[offB + k];
-                    s += d * d;
+                    s += l2(a[offA + k], b[offB + k]);
                 }
                 return s;
             case CHI_SQUARE:
                 for (long m = used; m != 0; m &= m - 1) {
                     int k = Long.numberOfTrailingZeros(m);
-                    double x = a[offA + k], y = b[offB + k];
-                    double d = x - y;
-                    double sum = x + y;
-                    s += d * d / (sum == 0 ? 1 : sum);
+                    s += chiSquare(a[offA + k], b[offB + k]);
                 }
                 return s;
             case KL:
                 for (long m = used; m != 0; m &= m - 1) {
                     int k = Long.numberOfTrailingZeros(m);
-                    double x = a[offA + k], y = b[offB + k];
-                    double xs = x == 0 ? 1 : x, ys = y == 0 ? 1 : y;
-                    s += (xs - ys) * Math.log(xs / ys);
+                    s += kl(a[offA + k], b[offB + k]);
                 }
                 return s;
             default:
