@@ -321,6 +321,7 @@ final class IterativeSegmentation {
                     .hypotheses(src, tangents(d1.normals, cand1), dst, tangents(d2.normals, cand2));
             timer.begin("RANSAC", 0.4);
         }
+        dst.bound(options.ransacOverlap(r)); // RANSAC scores hundreds of motions onto these points
         LrpRansac.Result res = ransac.run(src, dst, slots, rng, extra);
         if (first) {
             diagnostics.matchSource = sourcesOf(cs);

@@ -298,9 +298,11 @@ final class LrpRansac {
         int n = src.size();
         int stride = Math.max(1, n / 200);
         int hits = 0;
+        org.rigidparts.core.DistanceBound bound = dst.boundIfMade(tau);
         for (int i = 0; i < n; i += stride) {
             double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
-            hits += dst.index.anyWithin(x, y, tau) ? 1 : 0;
+            int sure = bound == null ? -1 : bound.within(x, y);
+            hits += (sure >= 0 ? sure == 1 : dst.index.anyWithin(x, y, tau)) ? 1 : 0;
         }
         return hits * (double) n / ((n + stride - 1) / stride);
     }

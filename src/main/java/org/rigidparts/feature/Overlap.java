@@ -129,11 +129,18 @@ final class Overlap {
         return out.toArray();
     }
 
+    /**
+     * The pose-1 points that the motion puts within tau of a pose-2 point.
+     * Where a search made distance bounds for its targets (see
+     * Subset#bound), they answer most points without a query.
+     */
     private static boolean[] within(PointSet src, RigidTransform t, Subset d, double tau) {
         boolean[] mask = new boolean[src.size()];
+        org.rigidparts.core.DistanceBound bound = d.boundIfMade(tau);
         for (int i = 0; i < src.size(); i++) {
             double x = t.applyX(src.x(i), src.y(i)), y = t.applyY(src.x(i), src.y(i));
-            mask[i] = d.index.anyWithin(x, y, tau);
+            int sure = bound == null ? -1 : bound.within(x, y);
+            mask[i] = sure >= 0 ? sure == 1 : d.index.anyWithin(x, y, tau);
         }
         return mask;
     }

@@ -58,6 +58,7 @@ final class PatchAlignment {
         int[][] patches = new int[seeds.length][];
         Arrays.fill(cost, Double.POSITIVE_INFINITY);
         double tau2 = tau * tau;
+        org.rigidparts.core.DistanceBound bound = dst.bound(tau);
         // Only the KEPT cheapest slots are handed on, and the KEPT-th cheapest cost of the slots
         // never rises: a hypothesis dearer than it cannot be handed on, nor can its place in its
         // seed's slots change which are, so its score ends there.
@@ -67,15 +68,29 @@ final class PatchAlignment {
             int[] patch = patch(src, i);
             patches[s] = patch;
             double px = src.points.x(i), py = src.points.y(i);
+            double[] patchX = new double[patch.length], patchY = new double[patch.length];
+            for (int k = 0; k < patch.length; k++) {
+                patchX[k] = src.points.x(patch[k]);
+                patchY[k] = src.points.y(patch[k]);
+            }
             for (int j : targets) {
                 for (int flip = 0; flip < 2; flip++) {
                     double angle = tangent2[j] - tangent1[i] + flip * Math.PI;
                     double c = Math.cos(angle), sn = Math.sin(angle);
                     double tx = dst.points.x(j) - (c * px - sn * py), ty = dst.points.y(j) - (sn * px + c * py);
                     double worst = cost[s * PER_SEED + PER_SEED - 1];
+                    // the bounds first: a hypothesis they already price out costs no query
+                    double lower = 0;
+                    for (int k = 0; k < patch.length && lower < worst && lower <= handedOn; k++) {
+                        double x = patchX[k], y = patchY[k];
+                        lower += bound.at(c * x - sn * y + tx, sn * x + c * y + ty);
+                    }
+                    if (!(lower < worst && lower <= handedOn)) {
+                        continue;
+                    }
                     double sum = 0;
                     for (int k = 0; k < patch.length && sum < worst && sum <= handedOn; k++) {
-                        double x = src.points.x(patch[k]), y = src.points.y(patch[k]);
+                        double x = patchX[k], y = patchY[k];
                         double mx = c * x - sn * y + tx, my = sn * x + c * y + ty;
                         int q = dst.index.nearestWithin(mx, my, tau);
                         double dx = q < 0 ? 0 : dst.points.x(q) - mx, dy = q < 0 ? 0 : dst.points.y(q) - my;

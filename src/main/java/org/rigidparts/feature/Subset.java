@@ -1,5 +1,6 @@
 package org.rigidparts.feature;
 
+import org.rigidparts.core.DistanceBound;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.PointSet;
 
@@ -25,6 +26,32 @@ final class Subset {
         this.members = members;
         this.points = object.subset(members);
         this.index = new GridIndex(points, Math.max(1.0, cellSize));
+    }
+
+    /** Cells of the distance bounds per unit of their cap: finer cells bound more tightly and cost more to fill. */
+    static final double BOUND_CELLS_PER_CAP = 4;
+
+    /** The last bounds made, for one cap; a search asks for one cap only. */
+    private volatile DistanceBound bound;
+
+    /** Distance bounds to these points for the given cap (see DistanceBound), made on first use. */
+    DistanceBound bound(double cap) {
+        DistanceBound b = bound;
+        if (b == null || b.cap() != cap) {
+            b = new DistanceBound(points, cap, cap / BOUND_CELLS_PER_CAP);
+            bound = b;
+        }
+        return b;
+    }
+
+    /**
+     * The bounds for this cap if {@link #bound} made them, else null: a
+     * subset asked once or twice answers faster by queries than by filling
+     * a raster first.
+     */
+    DistanceBound boundIfMade(double cap) {
+        DistanceBound b = bound;
+        return b != null && b.cap() == cap ? b : null;
     }
 
     int size() {
