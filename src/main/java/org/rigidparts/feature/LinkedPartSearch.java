@@ -57,6 +57,7 @@ final class LinkedPartSearch {
         int n = src.size();
         double[] w = weights(src, gx, gy);
         double[] cut = {3 * tau, 2 * tau, 1.5 * tau, tau};
+        dst.bound(cut[0]); // the first level scores up to 3,528 candidates at this cut
         // Level 0: 7 x 7 pivots, 72 angles. The best few distinct angles are refined separately,
         // since the loose cut-off of the first level can rank the right answer second.
         double step0 = reach / 3;
@@ -228,6 +229,22 @@ final class LinkedPartSearch {
      * given up after a few points.
      */
     private static double cost(Subset src, Subset dst, RigidTransform t, double[] w, double cut, double limit) {
+        org.rigidparts.core.DistanceBound bound = dst.boundIfMade(cut);
+        if (bound != null && limit < Double.POSITIVE_INFINITY) {
+            // the bounds' sum first: each term is at most the true one, so reaching the limit here
+            // means the true sum reaches it too, and the candidate costs no query
+            double lower = 0;
+            for (int i = 0; i < src.size() && lower < limit; i++) {
+                if (w[i] != 0) {
+                    double x = t.applyX(src.points.x(i), src.points.y(i));
+                    double y = t.applyY(src.points.x(i), src.points.y(i));
+                    lower += w[i] * bound.at(x, y);
+                }
+            }
+            if (lower >= limit) {
+                return Double.POSITIVE_INFINITY;
+            }
+        }
         double c2 = cut * cut, e = 0;
         for (int i = 0; i < src.size(); i++) {
             if (w[i] == 0) {
