@@ -135,17 +135,18 @@ final class LimbSplits {
             gaining[c] = scored[costly.get(c)];
             ownCost[c] = own[costly.get(c)];
         }
+        double[] rest = suffixSums(ownCost);
         // every pivot with the coarse turns, then every pivot again with degree steps about the best turn
         double[] best = {0, 0, 0, 0}; // gain, x, y, turn in degrees
         for (int deg = -MAX_ANGLE; deg <= MAX_ANGLE; deg += ANGLE_STEP) {
             if (Math.abs(deg) >= 2 * ANGLE_STEP) { // not the part's own motion, give or take its noise
-                tryTurns(pivots, gaining, ownCost, target, motion, deg, best);
+                tryTurns(pivots, gaining, ownCost, rest, target, motion, deg, best);
             }
         }
         double coarse = best[3];
         for (int deg = 1 - ANGLE_STEP; deg < ANGLE_STEP; deg++) {
             if (deg != 0) {
-                tryTurns(pivots, gaining, ownCost, target, motion, coarse + deg, best);
+                tryTurns(pivots, gaining, ownCost, rest, target, motion, coarse + deg, best);
             }
         }
         // a joint's pivot lies inside the hull, up to a joint's radius from the nearest hull point
@@ -155,8 +156,8 @@ final class LimbSplits {
                 for (int ix = -1; ix <= 1; ix++) {
                     for (int da = -1; da <= 1; da++) {
                         if (ix != 0 || iy != 0 || da != 0) {
-                            tryTurn(cx + ix * step, cy + iy * step, gaining, ownCost, target, motion, ca + da * step / reach,
-                                    best);
+                            tryTurn(cx + ix * step, cy + iy * step, gaining, ownCost, rest, target, motion,
+                                    ca + da * step / reach, best);
                         }
                     }
                 }
@@ -192,18 +193,24 @@ final class LimbSplits {
     }
 
     /** Offers every pivot turned by {@code deg} degrees against the part's own motion to {@code best}. */
-    private void tryTurns(int[] pivots, int[] scored, double[] own, CurveDistance target, RigidTransform motion,
-            double deg, double[] best) {
+    private void tryTurns(int[] pivots, int[] scored, double[] own, double[] rest, CurveDistance target,
+            RigidTransform motion, double deg, double[] best) {
         for (int pivot : pivots) {
-            tryTurn(o1.x(pivot), o1.y(pivot), scored, own, target, motion, deg, best);
+            tryTurn(o1.x(pivot), o1.y(pivot), scored, own, rest, target, motion, deg, best);
         }
     }
 
-    private void tryTurn(double px, double py, int[] scored, double[] own, CurveDistance target,
+    /** @param rest suffix sums of {@code own} (see #suffixSums) */
+    private void tryTurn(double px, double py, int[] scored, double[] own, double[] rest, CurveDistance target,
             RigidTransform motion, double deg, double[] best) {
         RigidTransform t = LinkedPartSearch.about(px, py, motion, motion.angle() + Math.toRadians(deg));
         double gain = 0;
         for (int s = 0; s < scored.length; s++) {
+            // a point gains at most its own cost: when even that cannot lift the sum past the
+            // best, the turn loses (the margin is far above the sums' rounding)
+            if (gain + rest[s] < best[0] - 1e-9) {
+                return;
+            }
             gain += Math.max(0, own[s] - cost(target, t, scored[s]));
         }
         if (gain > best[0]) {
@@ -212,6 +219,15 @@ final class LimbSplits {
             best[2] = py;
             best[3] = deg;
         }
+    }
+
+    /** rest[s] = own[s] + own[s + 1] + ..., and rest[own.length] = 0. */
+    private static double[] suffixSums(double[] own) {
+        double[] r = new double[own.length + 1];
+        for (int s = own.length - 1; s >= 0; s--) {
+            r[s] = r[s + 1] + own[s];
+        }
+        return r;
     }
 
     private double cost(CurveDistance target, RigidTransform t, int i) {
