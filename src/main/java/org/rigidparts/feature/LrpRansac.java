@@ -257,13 +257,28 @@ final class LrpRansac {
             size--;
         }
 
+        /**
+         * Whether the median displacement of the reference points is at most
+         * {@code alike}: the (n/2)-th smallest of n is, exactly when more than
+         * n/2 of them are. Counted, with the squared distance deciding where
+         * it is clear of the limit and the hypot, as before, where it is not.
+         */
         private boolean same(RigidTransform a, RigidTransform b) {
-            double[] d = new double[refX.length];
-            for (int k = 0; k < d.length; k++) {
-                d[k] = Math.hypot(a.applyX(refX[k], refY[k]) - b.applyX(refX[k], refY[k]),
-                        a.applyY(refX[k], refY[k]) - b.applyY(refX[k], refY[k]));
+            int n = refX.length, need = n / 2 + 1, near = 0;
+            double lo = alike * alike * (1 - 1e-9), hi = alike * alike * (1 + 1e-9);
+            for (int k = 0; k < n; k++) {
+                double dx = a.applyX(refX[k], refY[k]) - b.applyX(refX[k], refY[k]);
+                double dy = a.applyY(refX[k], refY[k]) - b.applyY(refX[k], refY[k]);
+                double d2 = dx * dx + dy * dy;
+                if (d2 < lo || (d2 <= hi && Math.hypot(dx, dy) <= alike)) {
+                    if (++near >= need) {
+                        return true;
+                    }
+                } else if (near + (n - 1 - k) < need) {
+                    return false; // too few points left to make a majority
+                }
             }
-            return d.length > 0 && org.rigidparts.core.Select.kth(d, d.length / 2) <= alike;
+            return false;
         }
     }
 
