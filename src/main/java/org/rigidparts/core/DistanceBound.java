@@ -11,27 +11,28 @@ package org.rigidparts.core;
  * rejects a hypothesis without a single query, and the exact sum of the
  * ones that pass is the same as without the raster.
  *
- * <p>Places outside the raster lie farther than the cap from every point,
- * so their bound is the cap itself. The cell grows with the extent so that
- * the raster never holds more than {@link #MAX_CELLS} cells; coarser cells
- * give weaker bounds, never wrong ones.
+ * <p>Cells are kept in tiles of 8 x 8, one tile to a 64-byte cache line, and
+ * only the tiles within reach of a point are stored: a hull is a thin curve,
+ * so most of its bounding box is far from every point and shares one answer.
+ * Places outside the raster lie farther than the cap from every point too.
+ * The cell grows with the extent so that the tile table never holds more
+ * than {@link #MAX_CELLS} cells' worth; coarser cells give weaker bounds,
+ * never wrong ones.
  */
 public final class DistanceBound {
-    /** Cells at most, a byte each. */
-    static final int MAX_CELLS = 1 << 22;
+    /** Cells of the bounding box at most. */
+    static final int MAX_CELLS = 1 << 24;
     /** Bound levels: a cell holds floor(LEVELS * bound / cap^2), so its level never overstates the bound. */
     private static final int LEVELS = 255;
     /** Shrinks the level's bound a little, so that rounding in the product cannot lift it above the truth. */
     private static final double SAFETY = 1 - 1e-9;
+    /** Distances are gathered as floats, read back this much smaller or larger to stay on the safe side. */
     private static final double FLOAT_SAFETY = 1 - 1e-6;
     /** Relative margin around the cap inside which a cell gives no sure answer to {@link #within}. */
     private static final double MARGIN = 1e-6;
-    /**
-     * Cells are stored in tiles of 8 x 8, one tile to a 64-byte cache line: a
-     * patch of places near one another reads a few lines, where rows of
-     * cells would spread it over as many lines as it spans rows.
-     */
     private static final int TILE_SHIFT = 3;
+    private static final int TILE_MASK = (1 << TILE_SHIFT) - 1;
+    private static final int TILE_CELLS = 1 << 2 * TILE_SHIFT;
 
     private final double cap;
     private final double cap2;
@@ -42,8 +43,11 @@ public final class DistanceBound {
     private final int ny;
     private final int tilesX;
     private final double levelBound;
+    /** Per tile of the box, its place among the stored tiles, or -1 when no point is within reach of it. */
+    private final int[] tileOf;
+    /** Per cell of the stored tiles: the bound's level. */
     private final byte[] level;
-    /** Per cell: 1 when every place in it is within the cap of a point, 0 when none is, -1 when it depends. */
+    /** Per cell of the stored tiles: 1 when every place in it is within the cap of a point, 0 when none is, -1 when it depends. */
     private final byte[] within;
 
     /**
@@ -70,50 +74,62 @@ public final class DistanceBound {
         inverseCell = 1 / side;
         nx = cells(w, side);
         ny = cells(h, side);
-        tilesX = (nx + (1 << TILE_SHIFT) - 1) >> TILE_SHIFT;
-        int tilesY = (ny + (1 << TILE_SHIFT) - 1) >> TILE_SHIFT;
-        level = new byte[tilesX * tilesY << 2 * TILE_SHIFT];
+        tilesX = (nx + TILE_MASK) >> TILE_SHIFT;
+        int tilesY = (ny + TILE_MASK) >> TILE_SHIFT;
         levelBound = cap2 / LEVELS * SAFETY;
         double halfDiagonal = side * Math.sqrt(0.5);
-        // the nearest distance from each cell's centre, where it is below cap + halfDiagonal
+        // cells whose centre lies within this reach of a point get their own bound; the margin
+        // keeps every cell left out surely beyond the cap
         double reach = cap * (1 + 10 * MARGIN) + halfDiagonal;
         double reach2 = reach * reach;
-        // floats, read back a little smaller (FLOAT_SAFETY) so that their rounding never overstates a distance
-        float[] centre2 = new float[nx * ny];
-        java.util.Arrays.fill(centre2, (float) reach2);
         int span = (int) Math.ceil(reach / side) + 1;
-        for (int i = 0; i < points.size(); i++) {
+        tileOf = new int[tilesX * tilesY];
+        java.util.Arrays.fill(tileOf, -1);
+        int stored = 0;
+        int n = points.size();
+        int[] gx = new int[n], gy = new int[n];
+        for (int i = 0; i < n; i++) {
+            gx[i] = (int) Math.floor((points.x(i) - originX) * inverseCell);
+            gy[i] = (int) Math.floor((points.y(i) - originY) * inverseCell);
+            int tx0 = Math.max(0, gx[i] - span) >> TILE_SHIFT, tx1 = Math.min(nx - 1, gx[i] + span) >> TILE_SHIFT;
+            int ty0 = Math.max(0, gy[i] - span) >> TILE_SHIFT, ty1 = Math.min(ny - 1, gy[i] + span) >> TILE_SHIFT;
+            for (int ty = ty0; ty <= ty1; ty++) {
+                for (int tx = tx0; tx <= tx1; tx++) {
+                    if (tileOf[ty * tilesX + tx] < 0) {
+                        tileOf[ty * tilesX + tx] = stored++;
+                    }
+                }
+            }
+        }
+        // the nearest squared distance from each stored cell's centre, up to the reach
+        float[] centre2 = new float[stored * TILE_CELLS];
+        java.util.Arrays.fill(centre2, (float) reach2);
+        for (int i = 0; i < n; i++) {
             double px = points.x(i), py = points.y(i);
-            int gx = (int) Math.floor((px - originX) * inverseCell), gy = (int) Math.floor((py - originY) * inverseCell);
-            for (int y = Math.max(0, gy - span); y <= Math.min(ny - 1, gy + span); y++) {
+            for (int y = Math.max(0, gy[i] - span); y <= Math.min(ny - 1, gy[i] + span); y++) {
                 double dy = originY + (y + 0.5) * side - py;
-                for (int x = Math.max(0, gx - span); x <= Math.min(nx - 1, gx + span); x++) {
+                for (int x = Math.max(0, gx[i] - span); x <= Math.min(nx - 1, gx[i] + span); x++) {
                     double dx = originX + (x + 0.5) * side - px;
                     double d2 = dx * dx + dy * dy;
-                    int c = y * nx + x;
+                    int c = slot(x, y);
                     if (d2 < centre2[c]) {
                         centre2[c] = (float) d2;
                     }
                 }
             }
         }
-        within = new byte[level.length];
-        java.util.Arrays.fill(level, (byte) LEVELS); // the cells no point reaches
+        level = new byte[stored * TILE_CELLS];
+        within = new byte[stored * TILE_CELLS];
+        java.util.Arrays.fill(level, (byte) LEVELS);
         // the margins keep a sure answer sure under the rounding of the floats and of a query's own sum
         double inside = cap * (1 - MARGIN), outside = cap * (1 + MARGIN);
-        for (int y = 0; y < ny; y++) {
-            for (int x = 0; x < nx; x++) {
-                double d2 = centre2[y * nx + x] * FLOAT_SAFETY;
-                if (d2 < reach2 * FLOAT_SAFETY) {
-                    double centre = Math.sqrt(d2);
-                    double lower = Math.max(0, centre - halfDiagonal);
-                    int l = (int) Math.floor(LEVELS * Math.min(lower * lower / cap2, 1.0));
-                    int c = slot(x, y);
-                    level[c] = (byte) l;
-                    // an upper bound from the rounded-down distance needs the margin in the other direction
-                    double upper = Math.sqrt(centre2[y * nx + x] / FLOAT_SAFETY) + halfDiagonal;
-                    within[c] = (byte) (upper <= inside ? 1 : lower >= outside ? 0 : -1);
-                }
+        for (int c = 0; c < centre2.length; c++) {
+            double d2 = centre2[c] * FLOAT_SAFETY;
+            if (d2 < reach2 * FLOAT_SAFETY) {
+                double lower = Math.max(0, Math.sqrt(d2) - halfDiagonal);
+                level[c] = (byte) (int) Math.floor(LEVELS * Math.min(lower * lower / cap2, 1.0));
+                double upper = Math.sqrt(centre2[c] / FLOAT_SAFETY) + halfDiagonal;
+                within[c] = (byte) (upper <= inside ? 1 : lower >= outside ? 0 : -1);
             }
         }
     }
@@ -123,35 +139,38 @@ public final class DistanceBound {
         return cap;
     }
 
+    /** The stored cell (x, y), or -1 when its tile is not stored: no point is within reach of it. */
     private int slot(int x, int y) {
-        int tile = (y >> TILE_SHIFT) * tilesX + (x >> TILE_SHIFT);
-        int mask = (1 << TILE_SHIFT) - 1;
-        return tile << 2 * TILE_SHIFT | (y & mask) << TILE_SHIFT | (x & mask);
+        int t = tileOf[(y >> TILE_SHIFT) * tilesX + (x >> TILE_SHIFT)];
+        return t < 0 ? -1 : t << 2 * TILE_SHIFT | (y & TILE_MASK) << TILE_SHIFT | (x & TILE_MASK);
     }
 
     private static int cells(double extent, double side) {
         return Math.max(1, (int) Math.ceil(extent / side));
     }
 
+    /** The stored cell under (x, y); -1 for a cell no point reaches, -2 beyond the raster or for NaN. */
+    private int cellAt(double x, double y) {
+        double fx = (x - originX) * inverseCell, fy = (y - originY) * inverseCell;
+        if (!(fx >= 0 && fy >= 0 && fx < nx && fy < ny)) {
+            return fx == fx && fy == fy ? -1 : -2;
+        }
+        return slot((int) fx, (int) fy);
+    }
+
     /**
      * Whether some point lies within the cap of (x, y): 1 for surely, 0 for
      * surely not, -1 when only a query can tell (places near the cap's
-     * distance from the nearest point).
+     * distance from the nearest point, and NaN).
      */
     public int within(double x, double y) {
-        double fx = (x - originX) * inverseCell, fy = (y - originY) * inverseCell;
-        if (!(fx >= 0 && fy >= 0 && fx < nx && fy < ny)) {
-            return fx == fx && fy == fy ? 0 : -1; // beyond the margin; NaN is for the query to judge
-        }
-        return within[slot((int) fx, (int) fy)];
+        int c = cellAt(x, y);
+        return c >= 0 ? within[c] : c == -1 ? 0 : -1;
     }
 
     /** A lower bound on min(d^2, cap^2), d the distance from (x, y) to the nearest point. */
     public double at(double x, double y) {
-        double fx = (x - originX) * inverseCell, fy = (y - originY) * inverseCell;
-        if (!(fx >= 0 && fy >= 0 && fx < nx && fy < ny)) {
-            return LEVELS * levelBound; // beyond the margin, or NaN
-        }
-        return (level[slot((int) fx, (int) fy)] & 0xff) * levelBound;
+        int c = cellAt(x, y);
+        return (c >= 0 ? level[c] & 0xff : LEVELS) * levelBound;
     }
 }
