@@ -17,16 +17,28 @@ public final class Procrustes {
         if (count <= 0) {
             return RigidTransform.IDENTITY;
         }
-        double[] ax = new double[count], ay = new double[count], bx = new double[count], by = new double[count];
-        double[] w = new double[count];
+        // fitWeighted's sums with every weight 1, read straight from the sets: multiplying by
+        // 1 and adding count ones are exact, so this is the same transform to the bit, without
+        // copying the pairs into five arrays on every ICP round
+        double cax = 0, cay = 0, cbx = 0, cby = 0;
         for (int k = 0; k < count; k++) {
-            ax[k] = a.x(ia[k]);
-            ay[k] = a.y(ia[k]);
-            bx[k] = b.x(ib[k]);
-            by[k] = b.y(ib[k]);
-            w[k] = 1;
+            cax += a.x(ia[k]);
+            cay += a.y(ia[k]);
+            cbx += b.x(ib[k]);
+            cby += b.y(ib[k]);
         }
-        return fitWeighted(ax, ay, bx, by, w, count);
+        double sw = count;
+        cax /= sw;
+        cay /= sw;
+        cbx /= sw;
+        cby /= sw;
+        double dot = 0, cross = 0;
+        for (int k = 0; k < count; k++) {
+            double ux = a.x(ia[k]) - cax, uy = a.y(ia[k]) - cay, vx = b.x(ib[k]) - cbx, vy = b.y(ib[k]) - cby;
+            dot += ux * vx + uy * vy;
+            cross += ux * vy - uy * vx;
+        }
+        return rotationAndShift(dot, cross, cax, cay, cbx, cby);
     }
 
     /**
@@ -55,6 +67,12 @@ public final class Procrustes {
             dot += w[k] * (ux * vx + uy * vy);
             cross += w[k] * (ux * vy - uy * vx);
         }
+        return rotationAndShift(dot, cross, cax, cay, cbx, cby);
+    }
+
+    /** The rotation that the correlation sums give, and the shift that takes centroid a onto centroid b. */
+    private static RigidTransform rotationAndShift(double dot, double cross, double cax, double cay, double cbx,
+            double cby) {
         double angle = (dot == 0 && cross == 0) ? 0 : Math.atan2(cross, dot);
         double c = Math.cos(angle), s = Math.sin(angle);
         return new RigidTransform(angle, cbx - (c * cax - s * cay), cby - (s * cax + c * cay));
