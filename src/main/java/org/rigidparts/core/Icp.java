@@ -88,6 +88,17 @@ public final class Icp {
      * that does not grow with the distance, unlike a grid's ring search.
      */
     public Result register(PointSet src, PointSet dst, KdTree dstIndex, RigidTransform initial) {
+        return register(src, dst, dstIndex, initial, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * As {@link #register(PointSet, PointSet, KdTree, RigidTransform)} for a
+     * registration that only counts if its {@link Result#symmetricError}
+     * comes out below {@code mustBeat}: when the forward error alone is not,
+     * the backward error is not measured and reads +infinity, which leaves
+     * the symmetric error on the losing side as well.
+     */
+    public Result register(PointSet src, PointSet dst, KdTree dstIndex, RigidTransform initial, double mustBeat) {
         int n = src.size();
         if (n == 0 || dst.size() == 0) {
             return new Result(initial, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, 0);
@@ -123,7 +134,7 @@ public final class Icp {
         }
         // match is the association under best: the trimmed error needs no queries of its own
         double forward = trim > 0 ? trimmedForward(src, dst, best, match) : bestError;
-        double backward = backward(src, dst, best);
+        double backward = forward < mustBeat ? backward(src, dst, best) : Double.POSITIVE_INFINITY;
         return new Result(best, forward, backward, it);
     }
 

@@ -53,7 +53,9 @@ final class ClusterMatcher {
             RigidTransform rot = RigidTransform.rotationAbout(angle, ma.centroidX(), ma.centroidY());
             RigidTransform init = new RigidTransform(angle,
                     rot.tx() + mb.centroidX() - ma.centroidX(), rot.ty() + mb.centroidY() - ma.centroidY());
-            Icp.Result r = icp.register(pa, pb, tree, init);
+            // the second direction only counts if it beats the first: no backward error otherwise
+            Icp.Result r = icp.register(pa, pb, tree, init,
+                    best == null ? Double.POSITIVE_INFINITY : best.symmetricError());
             if (best == null || r.symmetricError() < best.symmetricError()) {
                 best = r;
             }

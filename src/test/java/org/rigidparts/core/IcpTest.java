@@ -3,6 +3,7 @@ package org.rigidparts.core;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.Random;
 import org.junit.jupiter.api.Test;
 
 class IcpTest {
@@ -45,5 +46,29 @@ class IcpTest {
         double trimmed = new Icp(20, 0.1).register(a, b, RigidTransform.IDENTITY).symmetricError();
         assertTrue(plain > 1000, "plain " + plain);
         assertTrue(trimmed < 1, "trimmed " + trimmed);
+    }
+
+    @Test
+    void aRegistrationThatMustBeatAnErrorSkipsOnlyTheBackwardErrorAndOnlyWhenItLoses() {
+        Random r = new Random(11);
+        int n = 80;
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            double a = 2 * Math.PI * i / n;
+            x[i] = 50 * Math.cos(a) + r.nextGaussian();
+            y[i] = 20 * Math.sin(a) + r.nextGaussian();
+        }
+        PointSet src = new PointSet(x, y);
+        PointSet dst = src.transformed(new RigidTransform(0.2, 3, -2));
+        KdTree tree = new KdTree(dst);
+        Icp icp = new Icp(50);
+        Icp.Result full = icp.register(src, dst, tree, RigidTransform.IDENTITY);
+        Icp.Result loses = icp.register(src, dst, tree, RigidTransform.IDENTITY, full.forwardError());
+        Icp.Result wins = icp.register(src, dst, tree, RigidTransform.IDENTITY, full.forwardError() * 2 + 1);
+        assertEquals(full.forwardError(), loses.forwardError(), 0.0);
+        assertEquals(full.transform().angle(), loses.transform().angle(), 0.0);
+        assertEquals(Double.POSITIVE_INFINITY, loses.backwardError());
+        assertEquals(full.backwardError(), wins.backwardError(), 0.0);
+        assertEquals(full.symmetricError(), wins.symmetricError(), 0.0);
     }
 }
