@@ -368,19 +368,13 @@ public final class GlobalRefinement {
         java.util.List<RigidTransform> out = new java.util.ArrayList<>(java.util.Arrays.asList(motions));
         int given = motions.length - 1;
         PointSet p = poses[0];
-        GridIndex index = new GridIndex(p, Math.max(1.0, linkRadius / 2));
         for (int k = 1; k <= given; k++) {
-            boolean[] mask = new boolean[p.size()];
-            int n = 0;
-            for (int i = 0; i < mask.length; i++) {
-                mask[i] = labels[0][i] == k;
-                n += mask[i] ? 1 : 0;
-            }
-            if (n == 0) {
+            int[] members = IntList.indicesOf(labels[0], k);
+            if (members.length == 0) {
                 continue;
             }
-            org.rigidparts.core.RegionGrowing.Components c = org.rigidparts.core.RegionGrowing.grow(p, index,
-                    linkRadius, mask);
+            org.rigidparts.core.RegionGrowing.Components c = org.rigidparts.core.RegionGrowing.ofMembers(p,
+                    members, linkRadius);
             if (c.count() < 2) {
                 continue;
             }
@@ -392,8 +386,8 @@ public final class GlobalRefinement {
                     newLabel[piece] = out.size() - 1;
                 }
             }
-            for (int i = 0; i < mask.length; i++) {
-                if (mask[i] && c.componentOf(i) != keep) {
+            for (int i : members) {
+                if (c.componentOf(i) != keep) {
                     labels[0][i] = newLabel[c.componentOf(i)];
                 }
             }

@@ -58,4 +58,58 @@ class RegionGrowingTest {
     void resolutionIsTheMedianNearestNeighbourDistance() {
         assertEquals(2.0, Resolution.medianNearestNeighbourDistance(threeClusters()), 1e-12);
     }
+
+    /**
+     * The cell-by-cell components of some members are those of the search
+     * with a mask of them, ids and all: random clustered sets, radii from
+     * below the spacing to many spacings, and points placed exactly one
+     * radius apart (the link is inclusive).
+     */
+    @Test
+    void componentsOfMembersMatchTheMaskedSearch() {
+        java.util.Random rng = new java.util.Random(7);
+        for (int trial = 0; trial < 300; trial++) {
+            int n = 1 + rng.nextInt(400);
+            double[] x = new double[n], y = new double[n];
+            for (int i = 0; i < n; i++) {
+                // a few blobs, on whole pixels now and then so that exact distances occur
+                double cx = 100 * rng.nextInt(4), cy = 100 * rng.nextInt(3);
+                x[i] = cx + 30 * rng.nextGaussian();
+                y[i] = cy + 30 * rng.nextGaussian();
+                if (rng.nextBoolean()) {
+                    x[i] = Math.rint(x[i]);
+                    y[i] = Math.rint(y[i]);
+                }
+            }
+            PointSet p = new PointSet(x, y);
+            double radius = trial % 3 == 0 ? 1 + rng.nextInt(20) : 0.5 + 60 * rng.nextDouble();
+            boolean[] mask = new boolean[n];
+            IntList members = new IntList();
+            for (int i = 0; i < n; i++) {
+                mask[i] = rng.nextInt(3) > 0;
+                if (mask[i]) {
+                    members.add(i);
+                }
+            }
+            RegionGrowing.Components want = RegionGrowing.grow(p, new GridIndex(p, radius), radius, mask);
+            RegionGrowing.Components got = RegionGrowing.ofMembers(p, members.toArray(), radius);
+            assertEquals(want.count(), got.count());
+            for (int i = 0; i < n; i++) {
+                assertEquals(want.componentOf(i), got.componentOf(i));
+            }
+            for (int c = 0; c < want.count(); c++) {
+                assertEquals(want.size(c), got.size(c));
+            }
+        }
+    }
+
+    @Test
+    void membersExactlyOneRadiusApartAreLinked() {
+        // a chain 5 px apart, and diagonal steps of 3-4-5, all at the radius exactly
+        PointSet p = new PointSet(new double[] {0, 5, 10, 13, 100}, new double[] {0, 0, 0, 4, 100});
+        RegionGrowing.Components c = RegionGrowing.ofMembers(p, new int[] {0, 1, 2, 3, 4}, 5.0);
+        assertEquals(2, c.count());
+        assertEquals(4, c.size(0));
+        assertEquals(1, c.componentOf(4));
+    }
 }
