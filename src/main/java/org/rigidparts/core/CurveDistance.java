@@ -16,6 +16,13 @@ public final class CurveDistance {
     private final int[] left;
     private final int[] right;
     private final double reach;
+    /**
+     * Per sample, a quarter of the squared distance to the nearest other
+     * sample (its first curve neighbour), a little less; (reach / 2)^2 where
+     * none lies within reach. A query closer than that to a sample has it as
+     * its nearest sample: see {@link #footWithin(double, double, double, double[], int)}.
+     */
+    private double[] safe2;
     /** The samples' bounding box: a query beyond it by more than cap + reach needs no grid lookup. */
     private final double minX;
     private final double minY;
@@ -41,6 +48,7 @@ public final class CurveDistance {
         for (int i = 0; i < n; i++) {
             link(i);
         }
+        safe2 = safeRadii();
     }
 
     private CurveDistance(PointSet points, double reach, int[] left, int[] right) {
@@ -83,6 +91,23 @@ public final class CurveDistance {
             } else {
                 out.link(k);
             }
+        }
+        out.safe2 = out.safeRadii();
+        return out;
+    }
+
+    /**
+     * See {@link #safe2}: the first curve neighbour is the nearest other
+     * sample (ties to the lower index), and none within reach means the
+     * nearest is farther than the reach. The margin keeps the test clear of
+     * rounding; a duplicate sample gets 0, which no query passes.
+     */
+    private double[] safeRadii() {
+        int n = points.size();
+        double[] out = new double[n];
+        for (int i = 0; i < n; i++) {
+            double d2 = left[i] < 0 ? reach * reach : d2(points, left[i], points.x(i), points.y(i));
+            out[i] = 0.25 * d2 * (1 - 1e-9);
         }
         return out;
     }
@@ -167,6 +192,61 @@ public final class CurveDistance {
             footDistance2(q, x, y, foot);
         }
         return q;
+    }
+
+    /**
+     * As {@link #footWithin(double, double, double, double[])}, the same
+     * answer, with {@code guess} a sample that is likely the nearest (the
+     * last answer for a query that has moved a little), or -1. A query
+     * closer to the guess than half the guess's distance to any other
+     * sample has the guess as its nearest sample by the triangle
+     * inequality, with no tie, and needs no grid search.
+     */
+    public int footWithin(double x, double y, double cap, double[] foot, int guess) {
+        double radius = searchRadius(cap);
+        if (beyondBox(x, y, radius)) {
+            return -1;
+        }
+        int q = nearestWithin(x, y, radius, guess);
+        if (q >= 0) {
+            footDistance2(q, x, y, foot);
+        }
+        return q;
+    }
+
+    /**
+     * As {@link #distanceAtMost(double, double, double)}, the same number,
+     * with {@code near[slot]} the guess of
+     * {@link #footWithin(double, double, double, double[], int)}; the nearest
+     * sample found (-1 for none within reach of the cap) is written back
+     * there for the next query of the same point.
+     */
+    public double distanceAtMost(double x, double y, double cap, int[] near, int slot) {
+        double radius = searchRadius(cap);
+        if (beyondBox(x, y, radius)) {
+            near[slot] = -1;
+            return Double.POSITIVE_INFINITY;
+        }
+        int q = nearestWithin(x, y, radius, near[slot]);
+        near[slot] = q;
+        if (q < 0) {
+            return Double.POSITIVE_INFINITY;
+        }
+        double d = Math.sqrt(footDistance2(q, x, y, null));
+        return d <= cap ? d : Double.POSITIVE_INFINITY;
+    }
+
+    /** The grid's nearestWithin, answered by {@code guess} (or -1) where it is sure to be the nearest. */
+    private int nearestWithin(double x, double y, double radius, int guess) {
+        if (guess >= 0) {
+            double dx = points.x(guess) - x, dy = points.y(guess) - y;
+            double d2 = dx * dx + dy * dy;
+            if (d2 < safe2[guess]) {
+                // the grid's own test of its nearest point against the radius
+                return d2 > radius * radius ? -1 : guess;
+            }
+        }
+        return index.nearestWithin(x, y, radius);
     }
 
     /**

@@ -268,24 +268,25 @@ public final class GlobalRefinement {
             alive[k] = true;
             mapping[k] = k;
         }
+        LastNearest near = new LastNearest(parts);
         // Motions first: the labels given are the better half of what a detection knows.
         for (int k = 1; k <= parts; k++) {
             t[k] = refit(k, labels, t[k]);
         }
-        fillUnassigned(labels, t, alive, parts);
+        fillUnassigned(labels, t, alive, parts, near);
         double[][] cost = new double[2][];
         for (int round = 0; round < MAX_ROUNDS; round++) {
             boolean changed = false;
             int[] before = labels[1].clone(); // the pose-1 labelling leaves pose 2's labels alone
             for (int pose = 0; pose < 2; pose++) {
-                cost[pose] = costs(pose, t, alive, labels[1 - pose]);
+                cost[pose] = costs(pose, t, alive, labels[1 - pose], near);
                 changed |= label(pose, labels[pose], cost[pose], alive, parts);
             }
-            recost(cost[0], t, alive, before, labels[1]);
-            changed |= merge(labels, cost, alive, parts, mapping, t);
+            recost(cost[0], t, alive, before, labels[1], near);
+            changed |= merge(labels, cost, alive, parts, mapping, t, near);
             changed |= dissolve(labels, alive, parts, mapping);
             if (changed) {
-                fillUnassigned(labels, t, alive, parts);
+                fillUnassigned(labels, t, alive, parts, near);
             }
             for (int k = 1; k <= parts; k++) {
                 if (alive[k]) {
@@ -298,10 +299,10 @@ public final class GlobalRefinement {
         }
         int[] before = labels[1].clone();
         for (int pose = 0; pose < 2; pose++) {
-            cost[pose] = costs(pose, t, alive, labels[1 - pose]);
+            cost[pose] = costs(pose, t, alive, labels[1 - pose], near);
             label(pose, labels[pose], cost[pose], alive, parts);
         }
-        recost(cost[0], t, alive, before, labels[1]);
+        recost(cost[0], t, alive, before, labels[1], near);
         Result r = compact(labels, cost, t, alive, mapping, parts);
         // report the mapping of the labels given, through the label each one's largest piece kept
         int[] givenMapping = new int[given + 1];
@@ -425,12 +426,12 @@ public final class GlobalRefinement {
      * points of that part, so that both poses' labels agree; with
      * {@code otherLabels} null, to the whole other pose.
      */
-    private double[] costs(int pose, RigidTransform[] t, boolean[] alive, int[] otherLabels) {
+    private double[] costs(int pose, RigidTransform[] t, boolean[] alive, int[] otherLabels, LastNearest near) {
         int parts = t.length - 1, n = poses[pose].size();
         double[] c = new double[n * (parts + 1)];
         for (int k = 1; k <= parts; k++) {
             if (alive[k]) {
-                column(pose, t, k, otherLabels, c);
+                column(pose, t, k, otherLabels, c, near);
             }
         }
         return c;
@@ -443,7 +444,8 @@ public final class GlobalRefinement {
      * made again. The pose-2 labelling moves few points once a refinement
      * settles, so most of the matrix stays.
      */
-    private void recost(double[] cost0, RigidTransform[] t, boolean[] alive, int[] before, int[] after) {
+    private void recost(double[] cost0, RigidTransform[] t, boolean[] alive, int[] before, int[] after,
+            LastNearest near) {
         boolean[] dirty = new boolean[t.length];
         for (int j = 0; j < after.length; j++) {
             if (before[j] != after[j]) {
@@ -453,19 +455,57 @@ public final class GlobalRefinement {
         }
         for (int k = 1; k < t.length; k++) {
             if (dirty[k] && alive[k]) {
-                column(0, t, k, after, cost0);
+                column(0, t, k, after, cost0, near);
             }
         }
     }
 
+    /**
+     * For one refinement, per pose and part, the curve its cost column was
+     * last measured against, the part's own or the whole other pose's, and
+     * each point's nearest sample on it then: a round moves a part's motion a
+     * little, so the last answer is most often the answer again (see
+     * CurveDistance#distanceAtMost with a guess). Only read as a guess: the
+     * costs are the same numbers without it.
+     */
+    private static final class LastNearest {
+        private final CurveDistance[][] curve;
+        private final int[][][] near;
+
+        LastNearest(int parts) {
+            curve = new CurveDistance[4][parts + 1];
+            near = new int[4][parts + 1][];
+        }
+
+        /** @param whole whether {@code target} is the whole other pose's curve, not part k's */
+        int[] of(int pose, int k, CurveDistance target, boolean whole, int n) {
+            // the whole pose's curve and a part's alternate: each keeps its own answers
+            int slot = 2 * pose + (whole ? 0 : 1);
+            if (curve[slot][k] != target) {
+                curve[slot][k] = target;
+                if (near[slot][k] == null) {
+                    near[slot][k] = new int[n];
+                }
+                java.util.Arrays.fill(near[slot][k], -1);
+            }
+            return near[slot][k];
+        }
+    }
+
     /** Fills column k of a cost matrix of {@link #costs}; each entry depends on part k alone. */
-    private void column(int pose, RigidTransform[] t, int k, int[] otherLabels, double[] c) {
+    private void column(int pose, RigidTransform[] t, int k, int[] otherLabels, double[] c, LastNearest near) {
         PointSet p = poses[pose];
         int stride = t.length, n = p.size();
         CurveDistance target = otherLabels == null ? curves[1 - pose] : curveOf(1 - pose, otherLabels, k);
         RigidTransform m = pose == 0 ? t[k] : t[k].inverse();
+        int[] guess = target == null ? null : near.of(pose, k, target, otherLabels == null, n);
         for (int i = 0; i < n; i++) {
-            double v = target == null ? 1 : cost(target, p.x(i), p.y(i), m);
+            double v = 1;
+            if (target != null) {
+                double x = p.x(i), y = p.y(i);
+                double e = target.distanceAtMost(m.applyX(x, y), m.applyY(x, y), tau, guess, i);
+                v = e < tau ? e * e / (tau * tau) : 1.0;
+            }
             if (v >= 1 && chargedLabels
                     && silhouettes[1 - pose].encloses(m.applyX(p.x(i), p.y(i)), m.applyY(p.x(i), p.y(i)))) {
                 v = HIDDEN_MARK;
@@ -514,14 +554,14 @@ public final class GlobalRefinement {
     }
 
     /** Points without a part join the one whose motion explains them best against the whole other pose. */
-    private void fillUnassigned(int[][] labels, RigidTransform[] t, boolean[] alive, int parts) {
+    private void fillUnassigned(int[][] labels, RigidTransform[] t, boolean[] alive, int parts, LastNearest near) {
         for (int pose = 0; pose < 2; pose++) {
             boolean any = false;
             for (int l : labels[pose]) {
                 any |= l <= 0 || !alive[l];
             }
             if (any) {
-                label(pose, labels[pose], costs(pose, t, alive, null), alive, parts);
+                label(pose, labels[pose], costs(pose, t, alive, null, near), alive, parts);
             }
         }
     }
@@ -592,7 +632,7 @@ public final class GlobalRefinement {
      * that rise is below the merge cost; returns whether any merged.
      */
     private boolean merge(int[][] labels, double[][] cost, boolean[] alive, int parts, int[] mapping,
-            RigidTransform[] motions) {
+            RigidTransform[] motions, LastNearest near) {
         boolean any = false;
         int stride = parts + 1;
         // What each pair's trial found. A merge changes only its own two parts: their labels,
@@ -633,7 +673,7 @@ public final class GlobalRefinement {
                 for (int i = 0, n = labels[pose].length; i < n; i++) {
                     cost[pose][i * stride + ba] = 0;
                 }
-                column(pose, motions, bb, labels[1 - pose], cost[pose]);
+                column(pose, motions, bb, labels[1 - pose], cost[pose], near);
             }
             for (int k = 1; k <= parts; k++) {
                 trials[Math.min(k, ba) * stride + Math.max(k, ba)] = null;
@@ -823,13 +863,18 @@ public final class GlobalRefinement {
         int n = m1.length + m2.length;
         double[] ax = new double[n], ay = new double[n], bx = new double[n], by = new double[n], w = new double[n];
         double[] foot = new double[2];
+        // each point's nearest sample of the last step: after a small step of the motion, most often its answer
+        int[] nearA = new int[a.size()], nearB = new int[b.size()];
+        java.util.Arrays.fill(nearA, -1);
+        java.util.Arrays.fill(nearB, -1);
         RigidTransform t = start;
         double gate = 2 * tau, gate2 = gate * gate; // squared distances: no hypot per point
         for (int step = 0; step < FIT_STEPS; step++) {
             int used = 0;
             for (int i = 0; i < a.size(); i++) {
                 double x = t.applyX(a.x(i), a.y(i)), y = t.applyY(a.x(i), a.y(i));
-                double d2 = cb.footWithin(x, y, gate, foot) < 0 ? Double.POSITIVE_INFINITY
+                nearA[i] = cb.footWithin(x, y, gate, foot, nearA[i]);
+                double d2 = nearA[i] < 0 ? Double.POSITIVE_INFINITY
                         : (foot[0] - x) * (foot[0] - x) + (foot[1] - y) * (foot[1] - y);
                 ax[used] = a.x(i);
                 ay[used] = a.y(i);
@@ -840,7 +885,8 @@ public final class GlobalRefinement {
             RigidTransform inv = t.inverse();
             for (int j = 0; j < b.size(); j++) {
                 double x = inv.applyX(b.x(j), b.y(j)), y = inv.applyY(b.x(j), b.y(j));
-                double d2 = ca.footWithin(x, y, gate, foot) < 0 ? Double.POSITIVE_INFINITY
+                nearB[j] = ca.footWithin(x, y, gate, foot, nearB[j]);
+                double d2 = nearB[j] < 0 ? Double.POSITIVE_INFINITY
                         : (foot[0] - x) * (foot[0] - x) + (foot[1] - y) * (foot[1] - y);
                 ax[used] = foot[0];
                 ay[used] = foot[1];

@@ -139,4 +139,65 @@ class CurveDistanceTest {
             }
         }
     }
+
+    /**
+     * A guess changes no answer: queries that walk in small steps, as a
+     * point does while its motion is refitted, each given the last answer
+     * (or a random sample, or -1), give the same sample, foot and distance
+     * as the plain queries, on a whole curve, on a subset's curve, and with
+     * duplicate samples and points exactly half a spacing from two samples.
+     */
+    @Test
+    void aGuessGivesTheSameAnswerAsTheSearch() {
+        PointSet ring = circle(50, 6, 0.3);
+        // a duplicate sample and a line with samples on whole pixels, 4 px apart
+        int n = ring.size() + 12;
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < ring.size(); i++) {
+            x[i] = ring.x(i);
+            y[i] = ring.y(i);
+        }
+        x[ring.size()] = ring.x(0);
+        y[ring.size()] = ring.y(0);
+        for (int k = 1; k < 12; k++) {
+            x[ring.size() + k] = 20 + 4 * k;
+            y[ring.size() + k] = 20;
+        }
+        CurveDistance whole = new CurveDistance(new PointSet(x, y), 14);
+        int[] members = new int[n / 2];
+        for (int k = 0; k < members.length; k++) {
+            members[k] = 2 * k;
+        }
+        java.util.Random r = new java.util.Random(11);
+        for (CurveDistance c : new CurveDistance[] {whole, whole.subset(members)}) {
+            int size = c.points().size();
+            for (int walk = 0; walk < 200; walk++) {
+                double qx = 10 + 160 * r.nextDouble(), qy = 10 + 160 * r.nextDouble();
+                if (walk % 4 == 0) {
+                    // half-way between two samples of the line, on a whole or half pixel
+                    qx = 22 + 2 * r.nextInt(20);
+                    qy = 20 + 0.5 * r.nextInt(4);
+                }
+                int[] near = {-1};
+                int last = -1;
+                double cap = 1 + 6 * r.nextDouble();
+                for (int step = 0; step < 20; step++) {
+                    double[] want = new double[2], got = new double[2];
+                    int plain = c.footWithin(qx, qy, cap, want);
+                    int guess = step % 5 == 4 ? r.nextInt(size) : last;
+                    int found = c.footWithin(qx, qy, cap, got, guess);
+                    assertEquals(plain, found);
+                    if (plain >= 0) {
+                        assertEquals(want[0], got[0], 0.0);
+                        assertEquals(want[1], got[1], 0.0);
+                    }
+                    assertEquals(c.distanceAtMost(qx, qy, cap), c.distanceAtMost(qx, qy, cap, near, 0), 0.0);
+                    assertEquals(plain, near[0]);
+                    last = found;
+                    qx += 0.7 * r.nextGaussian();
+                    qy += 0.7 * r.nextGaussian();
+                }
+            }
+        }
+    }
 }
