@@ -168,7 +168,11 @@ public final class CurveDistance {
         if (beyondBox(x, y, radius)) {
             return Double.POSITIVE_INFINITY;
         }
-        int q = index.nearestWithin(x, y, radius);
+        return distanceVia(index.nearestWithin(x, y, radius), x, y, cap);
+    }
+
+    /** The curve distance at nearest sample q (-1: none near enough), +infinity beyond {@code cap}. */
+    private double distanceVia(int q, double x, double y, double cap) {
         if (q < 0) {
             return Double.POSITIVE_INFINITY;
         }
@@ -183,15 +187,7 @@ public final class CurveDistance {
      * than {@code cap}.
      */
     public int footWithin(double x, double y, double cap, double[] foot) {
-        double radius = searchRadius(cap);
-        if (beyondBox(x, y, radius)) {
-            return -1;
-        }
-        int q = index.nearestWithin(x, y, radius);
-        if (q >= 0) {
-            footDistance2(q, x, y, foot);
-        }
-        return q;
+        return footWithin(x, y, cap, foot, -1);
     }
 
     /**
@@ -229,11 +225,7 @@ public final class CurveDistance {
         }
         int q = nearestWithin(x, y, radius, near[slot]);
         near[slot] = q;
-        if (q < 0) {
-            return Double.POSITIVE_INFINITY;
-        }
-        double d = Math.sqrt(footDistance2(q, x, y, null));
-        return d <= cap ? d : Double.POSITIVE_INFINITY;
+        return distanceVia(q, x, y, cap);
     }
 
     /** The grid's nearestWithin, answered by {@code guess} (or -1) where it is sure to be the nearest. */
