@@ -13,8 +13,13 @@ package org.rigidparts.core;
  * goes to the lower index among points at the same distance.
  */
 public final class KdTree {
-    /** Most points in a leaf: 4 made the linear pipeline slower on puppet-arms-dense, 6 to 16 alike. */
-    static final int LEAF = 8;
+    /**
+     * Most points in a leaf. A leaf's scan is one tight loop over adjacent
+     * slots, cheaper per point than a node's descent: against 8, 32 made the
+     * linear pipeline 0.80 of the time on puppet-arms-dense and 0.93 on
+     * ArticulatedBody3 (24 alike, 48 slower; docs/benchmarks.md).
+     */
+    static final int LEAF = 32;
 
     private final PointSet points;
     /** Coordinates and point index of each slot; a leaf's points are one span of slots. */
