@@ -23,7 +23,12 @@ public final class CurveDistance {
      * its nearest sample: see {@link #footWithin(double, double, double, double[], int)}.
      */
     private double[] safe2;
-    /** The samples' bounding box: a query beyond it by more than cap + reach needs no grid lookup. */
+    /**
+     * The longest segment of the curve, at most the reach; squared and
+     * quartered, as {@link #searchRadius} needs it. Set with {@link #safe2}.
+     */
+    private double halfLink2;
+    /** The samples' bounding box: a query beyond it by more than the search radius needs no grid lookup. */
     private final double minX;
     private final double minY;
     private final double maxX;
@@ -48,7 +53,7 @@ public final class CurveDistance {
         for (int i = 0; i < n; i++) {
             link(i);
         }
-        safe2 = safeRadii();
+        finishLinks();
     }
 
     private CurveDistance(PointSet points, double reach, int[] left, int[] right) {
@@ -92,24 +97,34 @@ public final class CurveDistance {
                 out.link(k);
             }
         }
-        out.safe2 = out.safeRadii();
+        out.finishLinks();
         return out;
     }
 
     /**
-     * See {@link #safe2}: the first curve neighbour is the nearest other
-     * sample (ties to the lower index), and none within reach means the
-     * nearest is farther than the reach. The margin keeps the test clear of
-     * rounding; a duplicate sample gets 0, which no query passes.
+     * What the queries need of the links once they are all made: see
+     * {@link #safe2} and {@link #halfLink2}. For safe2, the first curve
+     * neighbour is the nearest other sample (ties to the lower index), and
+     * none within reach means the nearest is farther than the reach. The
+     * margin keeps the test clear of rounding; a duplicate sample gets 0,
+     * which no query passes.
      */
-    private double[] safeRadii() {
+    private void finishLinks() {
         int n = points.size();
-        double[] out = new double[n];
+        double[] safe = new double[n];
+        double longest2 = 0;
         for (int i = 0; i < n; i++) {
             double d2 = left[i] < 0 ? reach * reach : d2(points, left[i], points.x(i), points.y(i));
-            out[i] = 0.25 * d2 * (1 - 1e-9);
+            safe[i] = 0.25 * d2 * (1 - 1e-9);
+            if (left[i] >= 0) {
+                longest2 = Math.max(longest2, d2);
+            }
+            if (right[i] >= 0) {
+                longest2 = Math.max(longest2, d2(points, right[i], points.x(i), points.y(i)));
+            }
         }
-        return out;
+        safe2 = safe;
+        halfLink2 = 0.25 * longest2;
     }
 
     /** Finds the two curve neighbours of point i. */
@@ -255,17 +270,17 @@ public final class CurveDistance {
 
     /**
      * How far the nearest sample may lie when the curve is within
-     * {@code cap}: sqrt(cap^2 + (reach / 2)^2), with a margin for rounding.
-     * The distance is measured at the nearest sample q, d away, to q and to
-     * its two segments. Each segment is at most the reach long and its far
-     * end is at least d away too (q is the nearest), so no point of it is
-     * nearer than sqrt(d^2 - (reach / 2)^2). A query whose nearest sample
-     * lies farther than this radius therefore has no curve within cap, and a
-     * grid query this wide, rather than cap + reach, looks at a few times
-     * fewer cells.
+     * {@code cap}: sqrt(cap^2 + (L / 2)^2), L the longest segment of this
+     * curve, with a margin for rounding. The distance is measured at the
+     * nearest sample q, d away, to q and to its two segments. Each segment
+     * is at most L long and both its ends are at least d away (q is the
+     * nearest), so no point of it is nearer than sqrt(d^2 - (L / 2)^2). A
+     * query whose nearest sample lies farther than this radius therefore has
+     * no curve within cap. On hulls the longest segment is about half the
+     * reach, which keeps the grid query to a few cells.
      */
     private double searchRadius(double cap) {
-        return Math.sqrt(cap * cap + 0.25 * reach * reach) * (1 + 1e-9) + 1e-9;
+        return Math.sqrt(cap * cap + halfLink2) * (1 + 1e-9) + 1e-9;
     }
 
     /**

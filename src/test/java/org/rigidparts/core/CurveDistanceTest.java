@@ -141,6 +141,45 @@ class CurveDistanceTest {
     }
 
     /**
+     * The bounded query looks only as far as the curve's longest segment
+     * allows: on a line sampled every 2 px with one gap of 9 px bridged
+     * (reach 10), the queries over the long segment's middle, where the
+     * nearest sample is farthest from the curve, still find the curve within
+     * the cap, and a subset that bridges a longer gap does too.
+     */
+    @Test
+    void aBoundedQueryFindsTheCurveOverItsLongestSegment() {
+        int n = 40;
+        double[] x = new double[n], y = new double[n];
+        for (int i = 0; i < n; i++) {
+            x[i] = 2 * i + (i >= 20 ? 7 : 0); // 38 -> 47: the one long segment
+            y[i] = 0;
+        }
+        PointSet line = new PointSet(x, y);
+        CurveDistance whole = new CurveDistance(line, 10);
+        int[] members = new int[n - 2];
+        for (int i = 0, k = 0; i < n; i++) {
+            if (i != 20 && i != 21) {
+                members[k++] = i; // leaves 38 -> 51, bridged at 13 px with reach 14 below
+            }
+        }
+        CurveDistance sub = new CurveDistance(line, 14).subset(members);
+        java.util.Random r = new java.util.Random(13);
+        for (CurveDistance c : new CurveDistance[] {whole, sub}) {
+            for (int q = 0; q < 5_000; q++) {
+                double qx = 36 + 18 * r.nextDouble(), qy = 6 * (2 * r.nextDouble() - 1);
+                double cap = q % 3 == 0 ? Math.abs(qy) + 1e-6 : 4 * r.nextDouble();
+                double d = c.distance(qx, qy);
+                assertEquals(d <= cap ? d : Double.POSITIVE_INFINITY, c.distanceAtMost(qx, qy, cap), 0.0,
+                        "query " + qx + "," + qy + " cap " + cap);
+            }
+            // right over the middle of the long segment, half a pixel off it
+            double mid = c == whole ? 42.5 : 44.5;
+            assertEquals(0.5, c.distanceAtMost(mid, 0.5, 0.6), 1e-12);
+        }
+    }
+
+    /**
      * A guess changes no answer: queries that walk in small steps, as a
      * point does while its motion is refitted, each given the last answer
      * (or a random sample, or -1), give the same sample, foot and distance
