@@ -94,6 +94,78 @@ public final class RegionGrowing {
     }
 
     /**
+     * Every point's neighbours within a radius (itself included), listed
+     * once: growing over the same points many times with different masks,
+     * as RANSAC's scoring and the discovery's clusters do, then reads
+     * arrays instead of searching the grid for each point each time.
+     */
+    public static final class Links {
+        private final double radius;
+        /** The neighbours of point i are to[start[i]] .. to[start[i + 1] - 1]. */
+        private final int[] start;
+        private final int[] to;
+
+        private Links(double radius, int[] start, int[] to) {
+            this.radius = radius;
+            this.start = start;
+            this.to = to;
+        }
+
+        /** The points within {@code radius} of each point, as {@code index} finds them. */
+        public static Links of(PointSet points, GridIndex index, double radius) {
+            int n = points.size();
+            int[] start = new int[n + 1];
+            IntList to = new IntList();
+            for (int i = 0; i < n; i++) {
+                index.forEachWithin(points.x(i), points.y(i), radius, to::add);
+                start[i + 1] = to.size();
+            }
+            return new Links(radius, start, to.toArray());
+        }
+
+        public double radius() {
+            return radius;
+        }
+    }
+
+    /**
+     * The same components as {@link #grow(PointSet, GridIndex, double, boolean[])}
+     * over the points and radius the links were made for: a component is
+     * the points one breadth-first search reaches, and its id is fixed by
+     * its first point, so the order in which neighbours are listed changes
+     * nothing.
+     */
+    public static Components grow(Links links, boolean[] mask) {
+        int n = links.start.length - 1;
+        int[] comp = new int[n];
+        java.util.Arrays.fill(comp, -1);
+        int[] queue = new int[n];
+        IntList sizes = new IntList();
+        int[] start = links.start, to = links.to;
+        for (int seed = 0; seed < n; seed++) {
+            if (comp[seed] >= 0 || (mask != null && !mask[seed])) {
+                continue;
+            }
+            int id = sizes.size();
+            int head = 0, tail = 0;
+            queue[tail++] = seed;
+            comp[seed] = id;
+            while (head < tail) {
+                int p = queue[head++];
+                for (int e = start[p], end = start[p + 1]; e < end; e++) {
+                    int q = to[e];
+                    if (comp[q] < 0 && (mask == null || mask[q])) {
+                        comp[q] = id;
+                        queue[tail++] = q;
+                    }
+                }
+            }
+            sizes.add(tail);
+        }
+        return new Components(comp, sizes.toArray());
+    }
+
+    /**
      * The same components as {@link #grow(PointSet, GridIndex, double, boolean[])}
      * with a mask of {@code members} (ascending), found cell by cell: with
      * cells a little narrower than radius / sqrt 2, any two points of one cell

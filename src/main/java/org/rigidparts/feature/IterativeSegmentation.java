@@ -204,6 +204,16 @@ final class IterativeSegmentation {
          */
         private LimbSplits limbSplits;
 
+        /** Each pose's links at the grow radius, made once (see #growLinks). */
+        private final RegionGrowing.Links[] growLinks = new RegionGrowing.Links[2];
+
+        synchronized RegionGrowing.Links growLinks(int pose, java.util.function.Supplier<RegionGrowing.Links> make) {
+            if (growLinks[pose] == null) {
+                growLinks[pose] = make.get();
+            }
+            return growLinks[pose];
+        }
+
         synchronized LimbSplits limbSplits(java.util.function.Supplier<LimbSplits> make) {
             if (limbSplits == null) {
                 limbSplits = make.get();
@@ -322,6 +332,7 @@ final class IterativeSegmentation {
             timer.begin("RANSAC", 0.4);
         }
         dst.bound(options.ransacOverlap(r)); // RANSAC scores hundreds of motions onto these points
+        src.links(growRadius); // and grows the overlap of each over these
         LrpRansac.Result res = ransac.run(src, dst, slots, rng, extra);
         if (first) {
             diagnostics.matchSource = sourcesOf(cs);
@@ -533,24 +544,16 @@ final class IterativeSegmentation {
         return p;
     }
 
-    /** The grid of each pose at the grow radius, made at its first clustering instead of at each. */
-    private GridIndex growIndex1;
-    private GridIndex growIndex2;
-
-    private GridIndex growIndex(PointSet o) {
-        if (o == o1) {
-            if (growIndex1 == null) {
-                growIndex1 = new GridIndex(o1, Math.max(1.0, growRadius));
-            }
-            return growIndex1;
-        }
-        if (o == o2) {
-            if (growIndex2 == null) {
-                growIndex2 = new GridIndex(o2, Math.max(1.0, growRadius));
-            }
-            return growIndex2;
-        }
-        return new GridIndex(o, Math.max(1.0, growRadius));
+    /**
+     * The links of each pose at the grow radius (see RegionGrowing.Links),
+     * made at the pair's first clustering for every run of it: each part
+     * found clusters the unassigned points again.
+     */
+    private RegionGrowing.Links growLinks(PointSet o) {
+        int pose = o == o1 ? 0 : o == o2 ? 1 : -1;
+        java.util.function.Supplier<RegionGrowing.Links> make =
+                () -> RegionGrowing.Links.of(o, new GridIndex(o, Math.max(1.0, growRadius)), growRadius);
+        return pose < 0 ? make.get() : shared.growLinks(pose, make);
     }
 
     /** Unassigned points grouped into clusters of at least {@code min} points (thesis 4.2.6). */
@@ -559,7 +562,7 @@ final class IterativeSegmentation {
         for (int i = 0; i < mask.length; i++) {
             mask[i] = labels[i] == 0;
         }
-        RegionGrowing.Components c = RegionGrowing.grow(o, growIndex(o), growRadius, mask);
+        RegionGrowing.Components c = RegionGrowing.grow(growLinks(o), mask);
         List<IntList> members = new ArrayList<>();
         for (int k = 0; k < c.count(); k++) {
             members.add(new IntList());

@@ -35,24 +35,24 @@ final class Overlap {
             int min2) {
         int[] c1 = meaningfulSource(s, d, t, tau, growRadius, min1);
         boolean[] m2 = targetMask(s, c1, d, t, tau);
-        return new Overlap(c1, m2 == null ? new int[0] : union(d.points, d.index, growRadius, m2, min2));
+        return new Overlap(c1, m2 == null ? new int[0] : union(d, growRadius, m2, min2));
     }
 
     /** The pose-1 side of {@link #meaningful}: the RANSAC score. */
     static int[] meaningfulSource(Subset s, Subset d, RigidTransform t, double tau, double growRadius, int min1) {
-        return union(s.points, s.index, growRadius, within(s.points, t, d, tau), min1);
+        return union(s, growRadius, within(s.points, t, d, tau), min1);
     }
 
     /** The thesis's rule (4.2.5): the largest overlapping cluster in each pose. */
     static Overlap of(Subset s, Subset d, RigidTransform t, double tau, double growRadius) {
         int[] c1 = sourceCluster(s, d, t, tau, growRadius);
         boolean[] m2 = targetMask(s, c1, d, t, tau);
-        return new Overlap(c1, m2 == null ? new int[0] : largest(d.points, d.index, growRadius, m2));
+        return new Overlap(c1, m2 == null ? new int[0] : largest(d, growRadius, m2));
     }
 
     /** The pose-1 side of {@link #of}: the largest overlapping cluster. */
     static int[] sourceCluster(Subset s, Subset d, RigidTransform t, double tau, double growRadius) {
-        return largest(s.points, s.index, growRadius, within(s.points, t, d, tau));
+        return largest(s, growRadius, within(s.points, t, d, tau));
     }
 
     /** Pose-2 points within tau of the moved pose-1 cluster; null when the cluster is empty. */
@@ -77,8 +77,9 @@ final class Overlap {
     /** Share of the largest overlapping cluster that another cluster needs to join it. */
     static final double JOIN_SHARE = 0.25;
 
-    private static int[] union(PointSet p, GridIndex index, double radius, boolean[] mask, int min) {
-        RegionGrowing.Components c = RegionGrowing.grow(p, index, radius, mask);
+    private static int[] union(Subset s, double radius, boolean[] mask, int min) {
+        PointSet p = s.points;
+        RegionGrowing.Components c = s.grow(radius, mask);
         if (c.count() == 0) {
             return new int[0];
         }
@@ -145,8 +146,9 @@ final class Overlap {
         return mask;
     }
 
-    private static int[] largest(PointSet p, GridIndex index, double radius, boolean[] mask) {
-        RegionGrowing.Components c = RegionGrowing.grow(p, index, radius, mask);
+    private static int[] largest(Subset s, double radius, boolean[] mask) {
+        PointSet p = s.points;
+        RegionGrowing.Components c = s.grow(radius, mask);
         if (c.count() == 0) {
             return new int[0];
         }

@@ -3,6 +3,7 @@ package org.rigidparts.feature;
 import org.rigidparts.core.DistanceBound;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.PointSet;
+import org.rigidparts.core.RegionGrowing;
 
 /** Some of a pose's object points, with their own coordinates and grid index. */
 final class Subset {
@@ -26,6 +27,30 @@ final class Subset {
         this.members = members;
         this.points = object.subset(members);
         this.index = new GridIndex(points, Math.max(1.0, cellSize));
+    }
+
+    /** See {@link #links}; null until made. */
+    private volatile RegionGrowing.Links links;
+
+    /**
+     * The neighbours of each point within {@code radius}, made now if not
+     * yet (see RegionGrowing.Links): for subsets grown over many times, as
+     * RANSAC's are.
+     */
+    RegionGrowing.Links links(double radius) {
+        RegionGrowing.Links l = links;
+        if (l == null || l.radius() != radius) {
+            l = RegionGrowing.Links.of(points, index, radius);
+            links = l;
+        }
+        return l;
+    }
+
+    /** Components of the masked points under {@code radius}, by the links when {@link #links} made them. */
+    RegionGrowing.Components grow(double radius, boolean[] mask) {
+        RegionGrowing.Links l = links;
+        return l != null && l.radius() == radius ? RegionGrowing.grow(l, mask)
+                : RegionGrowing.grow(points, index, radius, mask);
     }
 
     /** Cells of the distance bounds per unit of their cap: finer cells bound more tightly and cost more to fill. */

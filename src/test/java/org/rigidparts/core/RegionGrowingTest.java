@@ -60,9 +60,10 @@ class RegionGrowingTest {
     }
 
     /**
-     * The cell-by-cell components of some members are those of the search
-     * with a mask of them, ids and all: random clustered sets, radii from
-     * below the spacing to many spacings, and points placed exactly one
+     * The cell-by-cell components of some members, and the components grown
+     * over links listed once (with and without a mask), are those of the
+     * search with a mask of them, ids and all: random clustered sets, radii
+     * from below the spacing to many spacings, and points placed exactly one
      * radius apart (the link is inclusive).
      */
     @Test
@@ -91,15 +92,22 @@ class RegionGrowingTest {
                     members.add(i);
                 }
             }
-            RegionGrowing.Components want = RegionGrowing.grow(p, new GridIndex(p, radius), radius, mask);
-            RegionGrowing.Components got = RegionGrowing.ofMembers(p, members.toArray(), radius);
-            assertEquals(want.count(), got.count());
-            for (int i = 0; i < n; i++) {
-                assertEquals(want.componentOf(i), got.componentOf(i));
-            }
-            for (int c = 0; c < want.count(); c++) {
-                assertEquals(want.size(c), got.size(c));
-            }
+            GridIndex index = new GridIndex(p, radius);
+            RegionGrowing.Components want = RegionGrowing.grow(p, index, radius, mask);
+            assertSameComponents(want, RegionGrowing.ofMembers(p, members.toArray(), radius), n);
+            RegionGrowing.Links links = RegionGrowing.Links.of(p, index, radius);
+            assertSameComponents(want, RegionGrowing.grow(links, mask), n);
+            assertSameComponents(RegionGrowing.grow(p, index, radius, null), RegionGrowing.grow(links, null), n);
+        }
+    }
+
+    private static void assertSameComponents(RegionGrowing.Components want, RegionGrowing.Components got, int n) {
+        assertEquals(want.count(), got.count());
+        for (int i = 0; i < n; i++) {
+            assertEquals(want.componentOf(i), got.componentOf(i));
+        }
+        for (int c = 0; c < want.count(); c++) {
+            assertEquals(want.size(c), got.size(c));
         }
     }
 
