@@ -135,18 +135,18 @@ final class LimbSplits {
             gaining[c] = scored[costly.get(c)];
             ownCost[c] = own[costly.get(c)];
         }
-        double[] rest = suffixSums(ownCost);
+        Scoring scoring = new Scoring(gaining, ownCost);
         // every pivot with the coarse turns, then every pivot again with degree steps about the best turn
         double[] best = {0, 0, 0, 0}; // gain, x, y, turn in degrees
         for (int deg = -MAX_ANGLE; deg <= MAX_ANGLE; deg += ANGLE_STEP) {
             if (Math.abs(deg) >= 2 * ANGLE_STEP) { // not the part's own motion, give or take its noise
-                tryTurns(pivots, gaining, ownCost, rest, target, motion, deg, best);
+                tryTurns(pivots, scoring, target, motion, deg, best);
             }
         }
         double coarse = best[3];
         for (int deg = 1 - ANGLE_STEP; deg < ANGLE_STEP; deg++) {
             if (deg != 0) {
-                tryTurns(pivots, gaining, ownCost, rest, target, motion, coarse + deg, best);
+                tryTurns(pivots, scoring, target, motion, coarse + deg, best);
             }
         }
         // a joint's pivot lies inside the hull, up to a joint's radius from the nearest hull point
@@ -156,7 +156,7 @@ final class LimbSplits {
                 for (int ix = -1; ix <= 1; ix++) {
                     for (int da = -1; da <= 1; da++) {
                         if (ix != 0 || iy != 0 || da != 0) {
-                            tryTurn(cx + ix * step, cy + iy * step, gaining, ownCost, rest, target, motion,
+                            tryTurn(cx + ix * step, cy + iy * step, scoring, target, motion,
                                     ca + da * step / reach, best);
                         }
                     }
@@ -193,25 +193,68 @@ final class LimbSplits {
     }
 
     /** Offers every pivot turned by {@code deg} degrees against the part's own motion to {@code best}. */
-    private void tryTurns(int[] pivots, int[] scored, double[] own, double[] rest, CurveDistance target,
-            RigidTransform motion, double deg, double[] best) {
+    private void tryTurns(int[] pivots, Scoring scoring, CurveDistance target, RigidTransform motion, double deg,
+            double[] best) {
         for (int pivot : pivots) {
-            tryTurn(o1.x(pivot), o1.y(pivot), scored, own, rest, target, motion, deg, best);
+            tryTurn(o1.x(pivot), o1.y(pivot), scoring, target, motion, deg, best);
         }
     }
 
-    /** @param rest suffix sums of {@code own} (see #suffixSums) */
-    private void tryTurn(double px, double py, int[] scored, double[] own, double[] rest, CurveDistance target,
-            RigidTransform motion, double deg, double[] best) {
+    /**
+     * The points a turn is scored on, with their costs under the part's own
+     * motion, and the order in which a turn's terms are worked out: dearest
+     * first. A point gains at most its own cost, so once the gains so far
+     * and the own costs of the points left cannot reach the best, the turn
+     * loses; the dear points, the limb's far end, are where a wrong turn
+     * fails, and with them first the points left can promise little sooner.
+     */
+    private static final class Scoring {
+        final int[] points;
+        final double[] own;
+        /** Slots of points and own, dearest first (ties by slot). */
+        final int[] order;
+        /** rest[m] = own[order[m]] + own[order[m + 1]] + ..., and rest[order.length] = 0. */
+        final double[] rest;
+        /** Each slot's gain under the turn being scored. */
+        final double[] term;
+
+        Scoring(int[] points, double[] own) {
+            this.points = points;
+            this.own = own;
+            Integer[] o = new Integer[own.length];
+            for (int k = 0; k < o.length; k++) {
+                o[k] = k;
+            }
+            java.util.Arrays.sort(o, (a, b) -> own[a] != own[b] ? Double.compare(own[b], own[a])
+                    : Integer.compare(a, b));
+            order = new int[o.length];
+            rest = new double[o.length + 1];
+            for (int m = o.length - 1; m >= 0; m--) {
+                order[m] = o[m];
+                rest[m] = rest[m + 1] + own[o[m]];
+            }
+            term = new double[own.length];
+        }
+    }
+
+    private void tryTurn(double px, double py, Scoring sc, CurveDistance target, RigidTransform motion, double deg,
+            double[] best) {
         RigidTransform t = LinkedPartSearch.about(px, py, motion, motion.angle() + Math.toRadians(deg));
-        double gain = 0;
-        for (int s = 0; s < scored.length; s++) {
-            // a point gains at most its own cost: when even that cannot lift the sum past the
-            // best, the turn loses (the margin is far above the sums' rounding)
-            if (gain + rest[s] < best[0] - 1e-9) {
+        double[] own = sc.own, term = sc.term, rest = sc.rest;
+        double partial = 0;
+        for (int m = 0; m < sc.order.length; m++) {
+            // the margin is far above the sums' rounding, in this order or the slots'
+            if (partial + rest[m] < best[0] - 1e-9) {
                 return;
             }
-            gain += Math.max(0, own[s] - cost(target, t, scored[s]));
+            int s = sc.order[m];
+            term[s] = Math.max(0, own[s] - cost(target, t, sc.points[s]));
+            partial += term[s];
+        }
+        // the gain summed in slot order: the same number whichever order the terms were found in
+        double gain = 0;
+        for (double g : term) {
+            gain += g;
         }
         if (gain > best[0]) {
             best[0] = gain;
@@ -219,15 +262,6 @@ final class LimbSplits {
             best[2] = py;
             best[3] = deg;
         }
-    }
-
-    /** rest[s] = own[s] + own[s + 1] + ..., and rest[own.length] = 0. */
-    private static double[] suffixSums(double[] own) {
-        double[] r = new double[own.length + 1];
-        for (int s = own.length - 1; s >= 0; s--) {
-            r[s] = r[s + 1] + own[s];
-        }
-        return r;
     }
 
     private double cost(CurveDistance target, RigidTransform t, int i) {
