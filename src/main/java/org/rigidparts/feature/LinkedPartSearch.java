@@ -90,11 +90,12 @@ final class LinkedPartSearch {
                 b[3] = Double.POSITIVE_INFINITY; // costs of different levels do not compare
                 for (int iy = -1; iy <= 1; iy++) {
                     for (int ix = -1; ix <= 1; ix++) {
+                        double px = cx + ix * step, py = cy + iy * step;
+                        if (!plausible(px, py, src, parentPoints, near)) {
+                            continue; // a pivot's place, not its angle, makes it plausible
+                        }
                         for (int k = -2; k <= 2; k++) {
-                            double px = cx + ix * step, py = cy + iy * step, a = ca + k * angleStep;
-                            if (!plausible(px, py, src, parentPoints, near)) {
-                                continue;
-                            }
+                            double a = ca + k * angleStep;
                             double c = cost(src, dst, about(px, py, parent, a), w, cut[level], b[3]);
                             if (c < b[3]) {
                                 b = new double[] {px, py, a, c};
