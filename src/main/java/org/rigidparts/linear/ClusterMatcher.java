@@ -16,8 +16,11 @@ final class ClusterMatcher {
     private final PointSet pose2;
     private final Icp icp;
     private final double threshold;
+    private final boolean sideBySide;
 
-    ClusterMatcher(PointSet pose1, PointSet pose2, Icp icp, double threshold) {
+    /** @param sideBySide whether registrations run inside a ForkJoinPool and may use it */
+    ClusterMatcher(PointSet pose1, PointSet pose2, Icp icp, double threshold, boolean sideBySide) {
+        this.sideBySide = sideBySide;
         this.pose1 = pose1;
         this.pose2 = pose2;
         this.icp = icp;
@@ -38,7 +41,9 @@ final class ClusterMatcher {
     /**
      * Best registration of two clusters. A principal axis has no sign, so the
      * initial alignment of thesis 3.5.6 is tried with both directions and the
-     * lower error wins.
+     * lower error wins. Side by side, the second direction of a
+     * large pair runs beside the first; it then measures its backward error
+     * even where it cannot win, which changes no choice (see below).
      */
     Icp.Result register(int[] a, int[] b) {
         PointSet pa = pose1.subset(a);
@@ -46,20 +51,39 @@ final class ClusterMatcher {
         Moments ma = Moments.of(pa);
         Moments mb = Moments.of(pb);
         double turn = mb.orientation() - ma.orientation();
-        Icp.Result best = null;
         KdTree tree = new KdTree(pb); // both directions register onto the same points
+        if (sideBySide && a.length + b.length >= ClusterTree.FORK_POINTS
+                && java.util.concurrent.ForkJoinTask.inForkJoinPool()) {
+            java.util.concurrent.RecursiveTask<Icp.Result> other = new java.util.concurrent.RecursiveTask<Icp.Result>() {
+                private static final long serialVersionUID = 1L;
+
+                @Override
+                protected Icp.Result compute() {
+                    return icp.register(pa, pb, tree, start(turn + Math.PI, ma, mb));
+                }
+            };
+            other.fork();
+            Icp.Result first = icp.register(pa, pb, tree, start(turn, ma, mb));
+            Icp.Result second = other.join();
+            return second.symmetricError() < first.symmetricError() ? second : first;
+        }
+        Icp.Result best = null;
         for (int flip = 0; flip < 2; flip++) {
-            double angle = turn + flip * Math.PI;
-            RigidTransform rot = RigidTransform.rotationAbout(angle, ma.centroidX(), ma.centroidY());
-            RigidTransform init = new RigidTransform(angle,
-                    rot.tx() + mb.centroidX() - ma.centroidX(), rot.ty() + mb.centroidY() - ma.centroidY());
             // the second direction only counts if it beats the first: no backward error otherwise
-            Icp.Result r = icp.register(pa, pb, tree, init,
+            // (its symmetric error is at least its forward error, so a measured one would lose too)
+            Icp.Result r = icp.register(pa, pb, tree, start(turn + flip * Math.PI, ma, mb),
                     best == null ? Double.POSITIVE_INFINITY : best.symmetricError());
             if (best == null || r.symmetricError() < best.symmetricError()) {
                 best = r;
             }
         }
         return best;
+    }
+
+    /** Thesis 3.5.6: turn by {@code angle} about the source centroid, then move it onto the target's. */
+    private static RigidTransform start(double angle, Moments ma, Moments mb) {
+        RigidTransform rot = RigidTransform.rotationAbout(angle, ma.centroidX(), ma.centroidY());
+        return new RigidTransform(angle, rot.tx() + mb.centroidX() - ma.centroidX(),
+                rot.ty() + mb.centroidY() - ma.centroidY());
     }
 }

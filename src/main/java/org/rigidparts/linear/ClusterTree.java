@@ -16,15 +16,29 @@ import org.rigidparts.core.RigidTransform;
 final class ClusterTree {
     /** Clusters smaller than this cannot be registered meaningfully and end the recursion. */
     static final int MIN_CLUSTER_POINTS = 3;
+    /**
+     * Subtrees whose clusters hold fewer points than this, both poses
+     * together, are subdivided on the thread that reached them: their ICP is
+     * too short to pay for handing the work to another thread.
+     */
+    static final int FORK_POINTS = 128;
 
     private final PointSet pose1;
     private final PointSet pose2;
     private final ClusterMatcher matcher;
     private final int maxDepth;
     private final ProgressListener progress;
-    private int nodesVisited;
+    private final boolean sideBySide;
+    private final java.util.concurrent.atomic.AtomicInteger nodesVisited =
+            new java.util.concurrent.atomic.AtomicInteger();
 
-    ClusterTree(PointSet pose1, PointSet pose2, ClusterMatcher matcher, int maxDepth, ProgressListener progress) {
+    /**
+     * @param sideBySide whether {@link #leaves} runs inside a ForkJoinPool
+     *        and may subdivide there side by side
+     */
+    ClusterTree(PointSet pose1, PointSet pose2, ClusterMatcher matcher, int maxDepth, ProgressListener progress,
+            boolean sideBySide) {
+        this.sideBySide = sideBySide;
         this.pose1 = pose1;
         this.pose2 = pose2;
         this.matcher = matcher;
@@ -33,35 +47,90 @@ final class ClusterTree {
     }
 
     int nodesVisited() {
-        return nodesVisited;
+        return nodesVisited.get();
     }
 
+    /**
+     * The leaves below {@code root}, left to right. Side by side, the two
+     * subtrees of a large node are subdivided at once; each subtree's leaves
+     * do not depend on the other's, so the list is the same as on one
+     * thread.
+     */
     List<ClusterPair> leaves(ClusterPair root) {
+        if (sideBySide && java.util.concurrent.ForkJoinTask.inForkJoinPool()) {
+            return new Subtree(root, 0).compute();
+        }
         List<ClusterPair> out = new ArrayList<>();
         subdivide(root, 0, out);
         return out;
     }
 
     private void subdivide(ClusterPair node, int depth, List<ClusterPair> out) {
+        ClusterPair[] halves = halves(node, depth, out);
+        if (halves != null) {
+            subdivide(halves[0], depth + 1, out);
+            subdivide(halves[1], depth + 1, out);
+        }
+    }
+
+    /** A subtree's leaves, its halves side by side when they are large enough. */
+    private final class Subtree extends java.util.concurrent.RecursiveTask<List<ClusterPair>> {
+        private static final long serialVersionUID = 1L;
+        private final ClusterPair node;
+        private final int depth;
+
+        Subtree(ClusterPair node, int depth) {
+            this.node = node;
+            this.depth = depth;
+        }
+
+        @Override
+        protected List<ClusterPair> compute() {
+            List<ClusterPair> out = new ArrayList<>();
+            ClusterPair[] halves = halves(node, depth, out);
+            if (halves == null) {
+                return out;
+            }
+            if (size(halves[0]) < FORK_POINTS || size(halves[1]) < FORK_POINTS) {
+                subdivide(halves[0], depth + 1, out);
+                subdivide(halves[1], depth + 1, out);
+                return out;
+            }
+            Subtree left = new Subtree(halves[0], depth + 1);
+            left.fork();
+            List<ClusterPair> right = new Subtree(halves[1], depth + 1).compute();
+            out = left.join();
+            out.addAll(right);
+            return out;
+        }
+    }
+
+    private static int size(ClusterPair c) {
+        return c.pose1.length + c.pose2.length;
+    }
+
+    /**
+     * Matches the node; when it is a leaf, adds it to {@code out} and
+     * returns null, else returns its {left, right} halves.
+     */
+    private ClusterPair[] halves(ClusterPair node, int depth, List<ClusterPair> out) {
         if (progress.isCancelled()) {
             throw new CancelledException();
         }
-        nodesVisited++;
+        nodesVisited.incrementAndGet();
         if (matcher.match(node) || depth >= maxDepth) {
             out.add(node);
-            return;
+            return null;
         }
         int[][] a = AxisDivider.split(pose1, node.pose1);
         int[][] b = AxisDivider.split(pose2, node.pose2);
         if (tooSmall(a[0]) || tooSmall(a[1]) || tooSmall(b[0]) || tooSmall(b[1])) {
             out.add(node); // cannot be divided further: keep as an unmatched leaf
-            return;
+            return null;
         }
         boolean crossed = halvesCrossed(a, b, node.registration.transform());
-        ClusterPair left = new ClusterPair(a[0], crossed ? b[1] : b[0]);
-        ClusterPair right = new ClusterPair(a[1], crossed ? b[0] : b[1]);
-        subdivide(left, depth + 1, out);
-        subdivide(right, depth + 1, out);
+        return new ClusterPair[] {new ClusterPair(a[0], crossed ? b[1] : b[0]),
+                new ClusterPair(a[1], crossed ? b[0] : b[1])};
     }
 
     private static boolean tooSmall(int[] c) {

@@ -53,20 +53,51 @@ public final class LinearPipeline {
         return run(prepared, options, progress, timer);
     }
 
+    /**
+     * One pool per thread count, made on first use and kept: a pair takes a
+     * few milliseconds, and starting threads for each would cost as much as
+     * they save. The pool's threads are daemons and end when idle a while.
+     */
+    private static final java.util.concurrent.ConcurrentHashMap<Integer, java.util.concurrent.ForkJoinPool> POOLS =
+            new java.util.concurrent.ConcurrentHashMap<>();
+
+    private static java.util.concurrent.ForkJoinPool pool(int threads) {
+        return POOLS.computeIfAbsent(threads, java.util.concurrent.ForkJoinPool::new);
+    }
+
+    /**
+     * Work for the pool: inside it the tree subdivides large nodes side by
+     * side and registers both directions of large pairs at once (see
+     * ClusterTree, ClusterMatcher); the results are the same as on one
+     * thread.
+     */
+    private static <T> java.util.concurrent.ForkJoinTask<T> task(java.util.function.Supplier<T> work) {
+        return new java.util.concurrent.RecursiveTask<T>() {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            protected T compute() {
+                return work.get();
+            }
+        };
+    }
+
     static LinearResult run(PreparedPair prepared, SegmentationOptions options, ProgressListener progress,
             StageTimer timer) {
         double r = prepared.resolution();
         PointSet o1 = prepared.object(1);
         PointSet o2 = prepared.object(2);
+        java.util.concurrent.ForkJoinPool pool = options.threads() > 1 ? pool(options.threads()) : null;
         Icp icp = new Icp(options.icpIterations(), options.matchTrim());
-        ClusterMatcher matcher = new ClusterMatcher(o1, o2, icp, options.matchThreshold(r));
+        ClusterMatcher matcher = new ClusterMatcher(o1, o2, icp, options.matchThreshold(r), pool != null);
 
         timer.begin("Cluster tree", 0.1);
-        ClusterTree tree = new ClusterTree(o1, o2, matcher, options.maxTreeDepth(), progress);
-        List<ClusterPair> leaves = tree.leaves(new ClusterPair(IntList.range(o1.size()), IntList.range(o2.size())));
-
+        ClusterTree tree = new ClusterTree(o1, o2, matcher, options.maxTreeDepth(), progress, pool != null);
+        ClusterPair root = new ClusterPair(IntList.range(o1.size()), IntList.range(o2.size()));
+        List<ClusterPair> leaves = pool == null ? tree.leaves(root) : pool.invoke(task(() -> tree.leaves(root)));
         timer.begin("Merging", 0.7);
-        List<ClusterPair> merged = SubclusterMerger.merge(leaves, matcher);
+        List<ClusterPair> merged = pool == null ? SubclusterMerger.merge(leaves, matcher)
+                : pool.invoke(task(() -> SubclusterMerger.merge(leaves, matcher)));
 
         int[] l1 = new int[o1.size()];
         int[] l2 = new int[o2.size()];

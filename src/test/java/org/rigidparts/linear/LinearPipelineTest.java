@@ -81,4 +81,51 @@ class LinearPipelineTest {
                 () -> LinearPipeline.run(few, few, SegmentationOptions.defaults()));
         assertEquals("Pose 1 has 3 points; at least 10 are needed.", e.getMessage());
     }
+
+    @Test
+    void twoThreadsGiveTheSameSegmentationAsOne() {
+        // a dense puppet: large enough that the tree splits its top nodes side by side
+        org.rigidparts.imagej.CaseFiles c = org.rigidparts.imagej.CaseFiles.read(
+                new java.io.File(org.rigidparts.TestFiles.testData(), "puppet-arms-dense.tif"));
+        SegmentationOptions one = SegmentationOptions.defaults(), two = one.toBuilder().threads(2).build();
+        Segmentation a = LinearPipeline.run(c.points(1), c.points(2), one);
+        Segmentation b = LinearPipeline.run(c.points(1), c.points(2), two);
+        org.junit.jupiter.api.Assertions.assertArrayEquals(a.labels(1), b.labels(1));
+        org.junit.jupiter.api.Assertions.assertArrayEquals(a.labels(2), b.labels(2));
+        assertEquals(a.parts().size(), b.parts().size());
+        for (int k = 0; k < a.parts().size(); k++) {
+            RigidTransform ta = a.parts().get(k).transform(), tb = b.parts().get(k).transform();
+            assertEquals(ta.angle(), tb.angle(), 0);
+            assertEquals(ta.tx(), tb.tx(), 0);
+            assertEquals(ta.ty(), tb.ty(), 0);
+        }
+        assertEquals(a.joints().size(), b.joints().size());
+        for (int k = 0; k < a.joints().size(); k++) {
+            assertEquals(a.joints().get(k).x1(), b.joints().get(k).x1(), 0);
+            assertEquals(a.joints().get(k).y1(), b.joints().get(k).y1(), 0);
+        }
+    }
+
+    @Test
+    void aCancelOnTwoThreadsStopsTheRun() {
+        HullRenderer r = new HullRenderer(400, 300);
+        java.util.Random rng = new java.util.Random(3);
+        RenderedPose p1 = r.render(twoLinks(), new Pose(120, 150, 0, 0, 0), Sampling.DENSE, 0, rng);
+        RenderedPose p2 = r.render(twoLinks(), new Pose(140, 140, 10, 0, 45), Sampling.DENSE, 0, rng);
+        // cancelled once the tree has begun, so that the pool's tasks are the ones that stop
+        java.util.concurrent.atomic.AtomicBoolean inTree = new java.util.concurrent.atomic.AtomicBoolean();
+        org.rigidparts.core.ProgressListener cancelled = new org.rigidparts.core.ProgressListener() {
+            @Override
+            public void progress(String stage, double fraction) {
+                inTree.compareAndSet(false, "Cluster tree".equals(stage));
+            }
+
+            @Override
+            public boolean isCancelled() {
+                return inTree.get();
+            }
+        };
+        assertThrows(org.rigidparts.core.CancelledException.class, () -> LinearPipeline.run(p1.points(), p2.points(),
+                SegmentationOptions.defaults().toBuilder().threads(2).build(), cancelled));
+    }
 }
