@@ -1,5 +1,6 @@
 package org.rigidparts.linear;
 
+import java.util.concurrent.ForkJoinTask;
 import org.rigidparts.core.Icp;
 import org.rigidparts.core.KdTree;
 import org.rigidparts.core.Moments;
@@ -52,17 +53,9 @@ final class ClusterMatcher {
         Moments mb = Moments.of(pb);
         double turn = mb.orientation() - ma.orientation();
         KdTree tree = new KdTree(pb); // both directions register onto the same points
-        if (sideBySide && a.length + b.length >= ClusterTree.FORK_POINTS
-                && java.util.concurrent.ForkJoinTask.inForkJoinPool()) {
-            java.util.concurrent.RecursiveTask<Icp.Result> other = new java.util.concurrent.RecursiveTask<Icp.Result>() {
-                private static final long serialVersionUID = 1L;
-
-                @Override
-                protected Icp.Result compute() {
-                    return icp.register(pa, pb, tree, start(turn + Math.PI, ma, mb));
-                }
-            };
-            other.fork();
+        if (sideBySide && a.length + b.length >= ClusterTree.FORK_POINTS && ForkJoinTask.inForkJoinPool()) {
+            ForkJoinTask<Icp.Result> other = ForkJoinTask.adapt(
+                    () -> icp.register(pa, pb, tree, start(turn + Math.PI, ma, mb))).fork();
             Icp.Result first = icp.register(pa, pb, tree, start(turn, ma, mb));
             Icp.Result second = other.join();
             return second.symmetricError() < first.symmetricError() ? second : first;

@@ -2,6 +2,9 @@ package org.rigidparts.linear;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.ForkJoinTask;
+import java.util.concurrent.RecursiveTask;
+import java.util.concurrent.atomic.AtomicInteger;
 import org.rigidparts.core.CancelledException;
 import org.rigidparts.core.Moments;
 import org.rigidparts.core.PointSet;
@@ -29,8 +32,7 @@ final class ClusterTree {
     private final int maxDepth;
     private final ProgressListener progress;
     private final boolean sideBySide;
-    private final java.util.concurrent.atomic.AtomicInteger nodesVisited =
-            new java.util.concurrent.atomic.AtomicInteger();
+    private final AtomicInteger nodesVisited = new AtomicInteger();
 
     /**
      * @param sideBySide whether {@link #leaves} runs inside a ForkJoinPool
@@ -57,7 +59,7 @@ final class ClusterTree {
      * thread.
      */
     List<ClusterPair> leaves(ClusterPair root) {
-        if (sideBySide && java.util.concurrent.ForkJoinTask.inForkJoinPool()) {
+        if (sideBySide && ForkJoinTask.inForkJoinPool()) {
             return new Subtree(root, 0).compute();
         }
         List<ClusterPair> out = new ArrayList<>();
@@ -74,7 +76,7 @@ final class ClusterTree {
     }
 
     /** A subtree's leaves, its halves side by side when they are large enough. */
-    private final class Subtree extends java.util.concurrent.RecursiveTask<List<ClusterPair>> {
+    private final class Subtree extends RecursiveTask<List<ClusterPair>> {
         private static final long serialVersionUID = 1L;
         private final ClusterPair node;
         private final int depth;

@@ -2,6 +2,9 @@ package org.rigidparts.linear;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.concurrent.ConcurrentHashMap;
+import java.util.concurrent.ForkJoinPool;
+import java.util.concurrent.ForkJoinTask;
 import org.rigidparts.core.IntList;
 import org.rigidparts.core.Icp;
 import org.rigidparts.core.Joint;
@@ -58,28 +61,10 @@ public final class LinearPipeline {
      * few milliseconds, and starting threads for each would cost as much as
      * they save. The pool's threads are daemons and end when idle a while.
      */
-    private static final java.util.concurrent.ConcurrentHashMap<Integer, java.util.concurrent.ForkJoinPool> POOLS =
-            new java.util.concurrent.ConcurrentHashMap<>();
+    private static final ConcurrentHashMap<Integer, ForkJoinPool> POOLS = new ConcurrentHashMap<>();
 
-    private static java.util.concurrent.ForkJoinPool pool(int threads) {
-        return POOLS.computeIfAbsent(threads, java.util.concurrent.ForkJoinPool::new);
-    }
-
-    /**
-     * Work for the pool: inside it the tree subdivides large nodes side by
-     * side and registers both directions of large pairs at once (see
-     * ClusterTree, ClusterMatcher); the results are the same as on one
-     * thread.
-     */
-    private static <T> java.util.concurrent.ForkJoinTask<T> task(java.util.function.Supplier<T> work) {
-        return new java.util.concurrent.RecursiveTask<T>() {
-            private static final long serialVersionUID = 1L;
-
-            @Override
-            protected T compute() {
-                return work.get();
-            }
-        };
+    private static ForkJoinPool pool(int threads) {
+        return POOLS.computeIfAbsent(threads, ForkJoinPool::new);
     }
 
     static LinearResult run(PreparedPair prepared, SegmentationOptions options, ProgressListener progress,
@@ -87,17 +72,20 @@ public final class LinearPipeline {
         double r = prepared.resolution();
         PointSet o1 = prepared.object(1);
         PointSet o2 = prepared.object(2);
-        java.util.concurrent.ForkJoinPool pool = options.threads() > 1 ? pool(options.threads()) : null;
+        // in the pool the tree subdivides large nodes side by side and registers both directions of
+        // large pairs at once (see ClusterTree, ClusterMatcher); the results are the same
+        ForkJoinPool pool = options.threads() > 1 ? pool(options.threads()) : null;
         Icp icp = new Icp(options.icpIterations(), options.matchTrim());
         ClusterMatcher matcher = new ClusterMatcher(o1, o2, icp, options.matchThreshold(r), pool != null);
 
         timer.begin("Cluster tree", 0.1);
         ClusterTree tree = new ClusterTree(o1, o2, matcher, options.maxTreeDepth(), progress, pool != null);
         ClusterPair root = new ClusterPair(IntList.range(o1.size()), IntList.range(o2.size()));
-        List<ClusterPair> leaves = pool == null ? tree.leaves(root) : pool.invoke(task(() -> tree.leaves(root)));
+        List<ClusterPair> leaves = pool == null ? tree.leaves(root)
+                : pool.invoke(ForkJoinTask.adapt(() -> tree.leaves(root)));
         timer.begin("Merging", 0.7);
         List<ClusterPair> merged = pool == null ? SubclusterMerger.merge(leaves, matcher)
-                : pool.invoke(task(() -> SubclusterMerger.merge(leaves, matcher)));
+                : pool.invoke(ForkJoinTask.adapt(() -> SubclusterMerger.merge(leaves, matcher)));
 
         int[] l1 = new int[o1.size()];
         int[] l2 = new int[o2.size()];

@@ -28,12 +28,22 @@ class LinearPipelineTest {
         return b.build();
     }
 
-    @Test
-    void twoLinkChainGivesTwoPartsTheirMotionsAndTheJoint() {
+    /**
+     * The two-link chain densely sampled in two poses: in the second, turned
+     * by 10 degrees and its second link by 45 more.
+     */
+    private static RenderedPose[] twoLinkPoses() {
         HullRenderer r = new HullRenderer(400, 300);
         java.util.Random rng = new java.util.Random(3);
         RenderedPose p1 = r.render(twoLinks(), new Pose(120, 150, 0, 0, 0), Sampling.DENSE, 0, rng);
         RenderedPose p2 = r.render(twoLinks(), new Pose(140, 140, 10, 0, 45), Sampling.DENSE, 0, rng);
+        return new RenderedPose[] {p1, p2};
+    }
+
+    @Test
+    void twoLinkChainGivesTwoPartsTheirMotionsAndTheJoint() {
+        RenderedPose[] poses = twoLinkPoses();
+        RenderedPose p1 = poses[0], p2 = poses[1];
         Segmentation s = LinearPipeline.run(p1.points(), p2.points(), SegmentationOptions.defaults());
         assertEquals(2, s.parts().size());
         // the label of each true part is constant up to a few points at the joint
@@ -108,10 +118,8 @@ class LinearPipelineTest {
 
     @Test
     void aCancelOnTwoThreadsStopsTheRun() {
-        HullRenderer r = new HullRenderer(400, 300);
-        java.util.Random rng = new java.util.Random(3);
-        RenderedPose p1 = r.render(twoLinks(), new Pose(120, 150, 0, 0, 0), Sampling.DENSE, 0, rng);
-        RenderedPose p2 = r.render(twoLinks(), new Pose(140, 140, 10, 0, 45), Sampling.DENSE, 0, rng);
+        RenderedPose[] poses = twoLinkPoses();
+        RenderedPose p1 = poses[0], p2 = poses[1];
         // cancelled once the tree has begun, so that the pool's tasks are the ones that stop
         java.util.concurrent.atomic.AtomicBoolean inTree = new java.util.concurrent.atomic.AtomicBoolean();
         org.rigidparts.core.ProgressListener cancelled = new org.rigidparts.core.ProgressListener() {
