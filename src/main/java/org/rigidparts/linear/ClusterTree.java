@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.ForkJoinTask;
 import java.util.concurrent.RecursiveTask;
-import java.util.concurrent.atomic.AtomicInteger;
 import org.rigidparts.core.CancelledException;
 import org.rigidparts.core.Moments;
 import org.rigidparts.core.PointSet;
@@ -32,7 +31,6 @@ final class ClusterTree {
     private final int maxDepth;
     private final ProgressListener progress;
     private final boolean sideBySide;
-    private final AtomicInteger nodesVisited = new AtomicInteger();
 
     /**
      * @param sideBySide whether {@link #leaves} runs inside a ForkJoinPool
@@ -46,10 +44,6 @@ final class ClusterTree {
         this.matcher = matcher;
         this.maxDepth = maxDepth;
         this.progress = progress;
-    }
-
-    int nodesVisited() {
-        return nodesVisited.get();
     }
 
     /**
@@ -119,7 +113,6 @@ final class ClusterTree {
         if (progress.isCancelled()) {
             throw new CancelledException();
         }
-        nodesVisited.incrementAndGet();
         if (matcher.match(node) || depth >= maxDepth) {
             out.add(node);
             return null;
