@@ -36,8 +36,15 @@ public final class Icp {
         private final double forwardError;
         private final double backwardError;
         private final int iterations;
+        private final boolean gaveUp;
 
         Result(RigidTransform transform, double forwardError, double backwardError, int iterations) {
+            this(transform, forwardError, backwardError, iterations, false);
+        }
+
+        Result(RigidTransform transform, double forwardError, double backwardError, int iterations,
+                boolean gaveUp) {
+            this.gaveUp = gaveUp;
             this.transform = transform;
             this.forwardError = forwardError;
             this.backwardError = backwardError;
@@ -67,8 +74,14 @@ public final class Icp {
             return Math.max(forwardError, backwardError);
         }
 
+        /** Association and fit rounds over the whole source cluster. */
         public int iterations() {
             return iterations;
+        }
+
+        /** Whether the rounds stopped because the error could no longer reach the give-up level. */
+        public boolean gaveUp() {
+            return gaveUp;
         }
     }
 
@@ -99,32 +112,109 @@ public final class Icp {
      * the symmetric error on the losing side as well.
      */
     public Result register(PointSet src, PointSet dst, KdTree dstIndex, RigidTransform initial, double mustBeat) {
+        return register(src, dst, dstIndex, initial, mustBeat, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * As {@link #register(PointSet, PointSet, KdTree, RigidTransform, double)},
+     * for a caller that only asks whether the match error comes out below
+     * {@code giveUpAbove} (the linear method's tau): the rounds stop once the
+     * trimmed forward error could not get there within the rounds left, were
+     * it to keep falling at the pace of the last round. Its motion then
+     * settles on an even sample of {@link #FINISH_POINTS} points, near where
+     * the full rounds would slowly have crept, and the errors are those of
+     * one more association of the whole cluster. (Thesis 3.5.6 stops on a
+     * match or at the round limit; this stops, too, once neither is in
+     * reach.) +infinity runs every round that gains.
+     */
+    public Result register(PointSet src, PointSet dst, KdTree dstIndex, RigidTransform initial, double mustBeat,
+            double giveUpAbove) {
         int n = src.size();
         if (n == 0 || dst.size() == 0) {
             return new Result(initial, Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, 0);
         }
+        Rounds r = rounds(src, dstIndex, initial, giveUpAbove);
+        if (r.gaveUp && n > FINISH_POINTS) {
+            // the motion still creeps: let it settle on an even sample, whose rounds cost a
+            // fraction of a full one, then associate the whole cluster once more. (Keeping
+            // whichever of the two motions fits the whole cluster better was tried: lower
+            // accuracy, docs/benchmarks.md.)
+            Rounds settled = rounds(src.subset(everyKth(n, (n + FINISH_POINTS - 1) / FINISH_POINTS)), dstIndex,
+                    r.best, Double.POSITIVE_INFINITY);
+            int[] match = new int[n];
+            double error = forward(src, dstIndex, settled.best, r.match, match, null);
+            r.best = settled.best;
+            r.match = match;
+            r.bestError = error;
+        }
+        // match is the association under best: the trimmed error needs no queries of its own
+        double forward = trim > 0 ? trimmedForward(src, dst, r.best, r.match) : r.bestError;
+        double backward = forward < mustBeat ? backward(src, dst, r.best) : Double.POSITIVE_INFINITY;
+        return new Result(r.best, forward, backward, r.iterations, r.gaveUp);
+    }
+
+    /**
+     * Size of the sample on which a motion that gave up settles: enough
+     * points for a three-parameter fit to be steady, few enough that its
+     * rounds are cheap next to a large cluster's. Against stopping where the
+     * registration gave up, settling keeps the later decisions closer to
+     * those of a fully converged run (docs/benchmarks.md, the 27th stop).
+     */
+    static final int FINISH_POINTS = 64;
+
+    /** Where a run of rounds ended. */
+    private static final class Rounds {
+        /** The best motion, its association and its mean squared error. */
+        RigidTransform best;
+        int[] match;
+        double bestError;
+        int iterations;
+        /** Whether the rounds stopped because the error could not reach the give-up level. */
+        boolean gaveUp;
+    }
+
+    /**
+     * Association and fit rounds from {@code initial} while the error falls
+     * (thesis 3.5.6), stopping early as described at
+     * {@link #register(PointSet, PointSet, KdTree, RigidTransform, double, double)}.
+     */
+    private Rounds rounds(PointSet src, KdTree dstIndex, RigidTransform initial, double giveUpAbove) {
+        PointSet dst = dstIndex.points();
+        int n = src.size();
         int[] identity = new int[n];
         for (int i = 0; i < n; i++) {
             identity[i] = i;
         }
-        int[] match = new int[n];
-        RigidTransform current = initial;
-        RigidTransform best = initial;
-        double bestError = forward(src, dstIndex, current, null, match);
+        Rounds r = new Rounds();
+        r.best = initial;
+        r.match = new int[n];
+        double[] d2 = giveUpAbove < Double.POSITIVE_INFINITY ? new double[n] : null;
+        r.bestError = forward(src, dstIndex, initial, null, r.match, d2);
+        double bestTrimmed = d2 == null ? 0 : smallestMean(d2);
         int it = 0;
         while (it < maxIterations) {
             it++;
-            RigidTransform next = Procrustes.fit(src, identity, dst, match, n);
+            RigidTransform next = Procrustes.fit(src, identity, dst, r.match, n);
             int[] nextMatch = new int[n];
-            double err = forward(src, dstIndex, next, match, nextMatch);
-            if (!(err < bestError * (1 - 1e-9))) {
+            double err = forward(src, dstIndex, next, r.match, nextMatch, d2);
+            if (!(err < r.bestError * (1 - 1e-9))) {
                 break; // no further gain: the association is stable
             }
-            bestError = err;
-            best = next;
-            current = next;
-            boolean settled = java.util.Arrays.equals(match, nextMatch);
-            match = nextMatch;
+            if (d2 != null) {
+                double trimmed = smallestMean(d2);
+                // the faster of the two errors' paces, so that a trimmed error that fell less
+                // this round than the mean (or rose) does not give up too soon
+                double pace = Math.max(r.bestError - err, bestTrimmed - trimmed);
+                r.gaveUp = trimmed - (maxIterations - it) * pace > giveUpAbove;
+                bestTrimmed = trimmed;
+            }
+            r.bestError = err;
+            r.best = next;
+            boolean settled = java.util.Arrays.equals(r.match, nextMatch);
+            r.match = nextMatch;
+            if (r.gaveUp) {
+                break;
+            }
             if (settled && it < maxIterations) {
                 // The same association fits the same motion again, with no gain: the next round
                 // would end the loop. Counted as done, without its queries.
@@ -132,18 +222,35 @@ public final class Icp {
                 break;
             }
         }
-        // match is the association under best: the trimmed error needs no queries of its own
-        double forward = trim > 0 ? trimmedForward(src, dst, best, match) : bestError;
-        double backward = forward < mustBeat ? backward(src, dst, best) : Double.POSITIVE_INFINITY;
-        return new Result(best, forward, backward, it);
+        r.iterations = it;
+        return r;
     }
 
-    /**
-     * Mean squared nearest-neighbour distance of T(src) to dst; fills match.
-     * Last round's match, when given, is where each query starts looking:
-     * after a small step of the transform it is at or next to the answer.
-     */
-    private static double forward(PointSet src, KdTree dstIndex, RigidTransform t, int[] guess, int[] match) {
+    /** Indices 0, k, 2k, ... below n. */
+    private static int[] everyKth(int n, int k) {
+        int[] out = new int[(n + k - 1) / k];
+        for (int i = 0; i < out.length; i++) {
+            out[i] = i * k;
+        }
+        return out;
+    }
+
+    /** The reported trimmed error's value, by selection instead of a sort; leaves d2 as it was. */
+    private double smallestMean(double[] d2) {
+        double[] v = d2.clone();
+        int keep = trim > 0 ? Math.max(1, (int) Math.ceil((1 - trim) * v.length)) : v.length;
+        if (keep < v.length) {
+            Select.kth(v, keep - 1);
+        }
+        double sum = 0;
+        for (int i = 0; i < keep; i++) {
+            sum += v[i];
+        }
+        return sum / keep;
+    }
+
+    private static double forward(PointSet src, KdTree dstIndex, RigidTransform t, int[] guess, int[] match,
+            double[] d2) {
         PointSet dst = dstIndex.points();
         double sum = 0;
         for (int i = 0; i < src.size(); i++) {
@@ -152,7 +259,11 @@ public final class Icp {
             int j = dstIndex.nearestFrom(x, y, guess == null ? -1 : guess[i]);
             match[i] = j;
             double dx = dst.x(j) - x, dy = dst.y(j) - y;
-            sum += dx * dx + dy * dy;
+            double e = dx * dx + dy * dy;
+            if (d2 != null) {
+                d2[i] = e;
+            }
+            sum += e;
         }
         return sum / src.size();
     }

@@ -18,6 +18,7 @@ final class ClusterMatcher {
     private final Icp icp;
     private final double threshold;
     private final boolean sideBySide;
+    private static final double INF = Double.POSITIVE_INFINITY;
 
     /** @param sideBySide whether registrations run inside a ForkJoinPool and may use it */
     ClusterMatcher(PointSet pose1, PointSet pose2, Icp icp, double threshold, boolean sideBySide) {
@@ -42,7 +43,10 @@ final class ClusterMatcher {
     /**
      * Best registration of two clusters. A principal axis has no sign, so the
      * initial alignment of thesis 3.5.6 is tried with both directions and the
-     * lower error wins. Side by side, the second direction of a
+     * lower error wins. Each direction gives up once it can no longer
+     * reach tau within ICP's round limit (see {@link Icp}): most nodes of the
+     * tree's upper levels span several parts and creep for dozens of rounds
+     * towards an error far above tau. Side by side, the second direction of a
      * large pair runs beside the first; it then measures its backward error
      * even where it cannot win, which changes no choice (see below).
      */
@@ -55,8 +59,8 @@ final class ClusterMatcher {
         KdTree tree = new KdTree(pb); // both directions register onto the same points
         if (sideBySide && a.length + b.length >= ClusterTree.FORK_POINTS && ForkJoinTask.inForkJoinPool()) {
             ForkJoinTask<Icp.Result> other = ForkJoinTask.adapt(
-                    () -> icp.register(pa, pb, tree, start(turn + Math.PI, ma, mb))).fork();
-            Icp.Result first = icp.register(pa, pb, tree, start(turn, ma, mb));
+                    () -> icp.register(pa, pb, tree, start(turn + Math.PI, ma, mb), INF, threshold)).fork();
+            Icp.Result first = icp.register(pa, pb, tree, start(turn, ma, mb), INF, threshold);
             Icp.Result second = other.join();
             return second.symmetricError() < first.symmetricError() ? second : first;
         }
@@ -65,7 +69,7 @@ final class ClusterMatcher {
             // the second direction only counts if it beats the first: no backward error otherwise
             // (its symmetric error is at least its forward error, so a measured one would lose too)
             Icp.Result r = icp.register(pa, pb, tree, start(turn + flip * Math.PI, ma, mb),
-                    best == null ? Double.POSITIVE_INFINITY : best.symmetricError());
+                    best == null ? INF : best.symmetricError(), threshold);
             if (best == null || r.symmetricError() < best.symmetricError()) {
                 best = r;
             }

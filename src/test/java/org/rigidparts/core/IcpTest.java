@@ -1,6 +1,7 @@
 package org.rigidparts.core;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.Random;
@@ -70,5 +71,63 @@ class IcpTest {
         assertEquals(Double.POSITIVE_INFINITY, loses.backwardError());
         assertEquals(full.backwardError(), wins.backwardError(), 0.0);
         assertEquals(full.symmetricError(), wins.symmetricError(), 0.0);
+    }
+
+    /** A registration heading for a match never gives up on it: the same result as with no level at all. */
+    @Test
+    void aRegistrationThatReachesTheGiveUpLevelIsNotCutShort() {
+        PointSet src = ellipse(60, 25, 120);
+        PointSet dst = src.transformed(new RigidTransform(0.15, 4, -3));
+        KdTree tree = new KdTree(dst);
+        Icp icp = new Icp(50, 0.1);
+        Icp.Result full = icp.register(src, dst, tree, RigidTransform.IDENTITY);
+        Icp.Result level = icp.register(src, dst, tree, RigidTransform.IDENTITY, Double.POSITIVE_INFINITY, 5.0);
+        assertTrue(full.symmetricError() < 5.0, "error " + full.symmetricError());
+        assertFalse(level.gaveUp());
+        assertEquals(full.iterations(), level.iterations());
+        assertEquals(full.transform().angle(), level.transform().angle(), 0.0);
+        assertEquals(full.symmetricError(), level.symmetricError(), 0.0);
+    }
+
+    /**
+     * Two limbs at a new angle cannot be put on each other by one motion:
+     * the registration gives up after a few of the rounds it would have
+     * crept on, and still reports no match.
+     */
+    @Test
+    void aRegistrationThatCannotMatchGivesUpEarlyAndStillFailsToMatch() {
+        int n = 400;
+        double[] x = new double[n], y = new double[n], bx = new double[n], by = new double[n];
+        double bend = Math.toRadians(70);
+        for (int i = 0; i < n; i++) {
+            double s = i < n / 2 ? i : i - n / 2; // arm position along its length
+            double side = (i % 2 == 0 ? 1 : -1) * 4; // the two sides of an arm's hull
+            if (i < n / 2) {
+                x[i] = -s;
+                y[i] = side;
+            } else {
+                x[i] = s * Math.cos(0.3);
+                y[i] = s * Math.sin(0.3) + side;
+            }
+            bx[i] = x[i];
+            by[i] = y[i];
+            if (i >= n / 2) { // the second arm turns about the joint at the origin
+                bx[i] = x[i] * Math.cos(bend) - y[i] * Math.sin(bend);
+                by[i] = x[i] * Math.sin(bend) + y[i] * Math.cos(bend);
+            }
+        }
+        PointSet src = new PointSet(x, y);
+        PointSet dst = new PointSet(bx, by);
+        KdTree tree = new KdTree(dst);
+        Icp icp = new Icp(50, 0.1);
+        double tau = 4;
+        Icp.Result full = icp.register(src, dst, tree, RigidTransform.IDENTITY);
+        Icp.Result level = icp.register(src, dst, tree, RigidTransform.IDENTITY, Double.POSITIVE_INFINITY, tau);
+        assertTrue(full.symmetricError() > tau, "full error " + full.symmetricError());
+        assertTrue(level.symmetricError() > tau, "error " + level.symmetricError());
+        assertTrue(level.gaveUp());
+        assertTrue(level.iterations() <= full.iterations() / 4, level.iterations() + " of " + full.iterations());
+        // settled on a sample, the motion is close to where the full rounds crept
+        assertEquals(full.transform().angleDegrees(), level.transform().angleDegrees(), 1.0);
     }
 }

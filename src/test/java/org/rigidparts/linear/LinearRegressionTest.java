@@ -33,20 +33,20 @@ class LinearRegressionTest {
                 Arguments.of("chain3-traced", 0.96, true),
                 Arguments.of("lamp-dense", 0.85, false),
                 Arguments.of("lamp-traced", 0.93, true),
-                Arguments.of("puppet-arms-dense", 0.07, false),
-                Arguments.of("puppet-arms-traced", 0.13, false),
+                Arguments.of("puppet-arms-dense", 0.18, false),
+                Arguments.of("puppet-arms-traced", 0.15, false),
                 Arguments.of("puppet-legs-dense", 0.10, false),
                 Arguments.of("puppet-legs-traced", 0.23, false),
                 Arguments.of("puppet-near-dense", 0.14, false),
-                Arguments.of("puppet-near-traced", 0.20, false),
-                Arguments.of("puppet-noise-dense", 0.06, false),
+                Arguments.of("puppet-near-traced", 0.22, false),
+                Arguments.of("puppet-noise-dense", 0.18, false),
                 Arguments.of("puppet-noise-traced", 0.14, false),
-                Arguments.of("puppet-rotated-dense", 0.05, false),
+                Arguments.of("puppet-rotated-dense", 0.06, false),
                 Arguments.of("puppet-rotated-traced", 0.19, false),
                 Arguments.of("puppet-strong-dense", 0.15, false),
                 Arguments.of("puppet-strong-traced", 0.13, false),
                 Arguments.of("puppet-touch-dense", 0.22, false),
-                Arguments.of("puppet-touch-traced", 0.18, false));
+                Arguments.of("puppet-touch-traced", 0.29, false));
     }
 
     @ParameterizedTest(name = "{0}")
