@@ -85,6 +85,24 @@ public final class Icp {
         }
     }
 
+    /**
+     * Only the motion of {@link #register(PointSet, PointSet, GridIndex, RigidTransform)}:
+     * for callers that never read the errors, which spares the backward
+     * error's tree and its query per target point (a patch of 24 points
+     * registered onto a pose of 2,000 would ask 2,000 of them).
+     */
+    public RigidTransform align(PointSet src, GridIndex dstIndex, RigidTransform initial) {
+        return align(src, dstIndex.tree(), initial);
+    }
+
+    /** Only the motion of {@link #register(PointSet, PointSet, KdTree, RigidTransform)}. */
+    public RigidTransform align(PointSet src, KdTree dstIndex, RigidTransform initial) {
+        if (src.size() == 0 || dstIndex.points().size() == 0) {
+            return initial;
+        }
+        return rounds(src, dstIndex, initial, Double.POSITIVE_INFINITY).best;
+    }
+
     /** Registers src onto dst, both given whole, starting from {@code initial}. */
     public Result register(PointSet src, PointSet dst, RigidTransform initial) {
         return register(src, dst, new KdTree(dst), initial);

@@ -420,10 +420,9 @@ final class LrpRansac {
         }
         int[] cluster = overlapSource(src, dst, r);
         if (cluster.length >= 3) {
-            Icp.Result icp = new Icp(30).register(src.points.subset(cluster), dst.points,
-                    dst.index, r);
-            if (score(src, dst, icp.transform()) >= cluster.length) {
-                r = icp.transform();
+            RigidTransform fit = new Icp(30).align(src.points.subset(cluster), dst.index, r);
+            if (score(src, dst, fit) >= cluster.length) {
+                r = fit;
             }
         }
         return r;

@@ -116,7 +116,7 @@ final class PatchAlignment {
                 break;
             }
             PointSet patch = src.points.subset(patches[slot / PER_SEED]);
-            out.add(icp.register(patch, dst.points, dst.index, hyp[slot]).transform());
+            out.add(icp.align(patch, dst.index, hyp[slot]));
         }
         return out;
     }

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.rigidparts.core.CurveDistance;
 import org.rigidparts.core.Icp;
+import org.rigidparts.core.KdTree;
 import org.rigidparts.core.IntList;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.RegionGrowing;
@@ -91,11 +92,12 @@ final class PieceSplits {
         }
         pieces.sort((a, b) -> Integer.compare(b.length, a.length));
         CurveDistance target = new CurveDistance(part2, reach);
+        KdTree part2Tree = new KdTree(part2); // every piece registers onto the same points
         List<int[]> members = new ArrayList<>();
         List<RigidTransform> fits = new ArrayList<>();
         double gain = 0;
         for (int[] piece : pieces) {
-            RigidTransform fit = icp.register(part1.subset(piece), part2, motion).transform();
+            RigidTransform fit = icp.align(part1.subset(piece), part2Tree, motion);
             int[] global = new int[piece.length];
             for (int q = 0; q < piece.length; q++) {
                 global[q] = m1[piece[q]];

@@ -36,6 +36,23 @@ class IcpTest {
     }
 
     @Test
+    void aMotionAloneIsTheMotionOfAFullRegistration() {
+        // the feature pipeline's patch hypotheses and RANSAC polish never read the errors
+        PointSet whole = ellipse(80, 30, 400);
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(20), 200, 150);
+        PointSet moved = whole.transformed(new RigidTransform(turn.angle(), turn.tx() + 6, turn.ty() - 4));
+        RigidTransform near = RigidTransform.rotationAbout(Math.toRadians(17), 200, 150);
+        RigidTransform guess = new RigidTransform(near.angle(), near.tx() + 4, near.ty() - 2);
+        Icp icp = new Icp(30);
+        RigidTransform full = icp.register(whole, moved, guess).transform();
+        RigidTransform alone = icp.align(whole, new KdTree(moved), guess);
+        assertEquals(full.angle(), alone.angle(), 0.0);
+        assertEquals(full.tx(), alone.tx(), 0.0);
+        assertEquals(full.ty(), alone.ty(), 0.0);
+        assertEquals(20, alone.angleDegrees(), 0.5);
+    }
+
+    @Test
     void trimmedErrorIgnoresAFewOutliers() {
         PointSet a = ellipse(80, 30, 100);
         double[] x = a.xs(), y = a.ys();
