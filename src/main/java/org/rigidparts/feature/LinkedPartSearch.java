@@ -253,7 +253,9 @@ final class LinkedPartSearch {
             }
             double x = t.applyX(src.points.x(i), src.points.y(i));
             double y = t.applyY(src.points.x(i), src.points.y(i));
-            int j = dst.index.nearestWithin(x, y, cut);
+            // where the raster says no point lies within the cut, a query would find none: the
+            // term is the cut's, and most wrong turns carry many points there
+            int j = bound != null && bound.within(x, y) == 0 ? -1 : dst.index.nearestWithin(x, y, cut);
             double dx = j < 0 ? 0 : dst.points.x(j) - x, dy = j < 0 ? 0 : dst.points.y(j) - y;
             e += w[i] * (j < 0 ? c2 : Math.min(dx * dx + dy * dy, c2));
             if (e >= limit) {

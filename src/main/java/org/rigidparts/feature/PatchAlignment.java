@@ -79,7 +79,8 @@ final class PatchAlignment {
                     double c = Math.cos(angle), sn = Math.sin(angle);
                     double tx = dst.points.x(j) - (c * px - sn * py), ty = dst.points.y(j) - (sn * px + c * py);
                     double worst = cost[s * PER_SEED + PER_SEED - 1];
-                    // the bounds first: a hypothesis they already price out costs no query
+                    // the bounds first: a hypothesis they already price out costs no query; nor does
+                    // a point that they show to lie beyond tau of every target point
                     double lower = 0;
                     for (int k = 0; k < patch.length && lower < worst && lower <= handedOn; k++) {
                         double x = patchX[k], y = patchY[k];
@@ -92,7 +93,7 @@ final class PatchAlignment {
                     for (int k = 0; k < patch.length && sum < worst && sum <= handedOn; k++) {
                         double x = patchX[k], y = patchY[k];
                         double mx = c * x - sn * y + tx, my = sn * x + c * y + ty;
-                        int q = dst.index.nearestWithin(mx, my, tau);
+                        int q = bound.within(mx, my) == 0 ? -1 : dst.index.nearestWithin(mx, my, tau);
                         double dx = q < 0 ? 0 : dst.points.x(q) - mx, dy = q < 0 ? 0 : dst.points.y(q) - my;
                         sum += q < 0 ? tau2 : Math.min(dx * dx + dy * dy, tau2);
                     }
