@@ -44,21 +44,20 @@ public final class JointEstimator {
         ClosestPairs c1 = closestPairs(pose1, labels1, partCount);
         ClosestPairs c2 = closestPairs(pose2, labels2, partCount);
         List<Joint> joints = new ArrayList<>();
-        for (int a = 1; a <= partCount; a++) {
-            for (int b = a + 1; b <= partCount; b++) {
-                if (c1.count(a, b) == 0 || c2.count(a, b) == 0) {
-                    continue;
-                }
-                double[] p1 = c1.mean(a, b);
-                double[] p2 = c2.mean(a, b);
-                double[] pivot = motions == null ? null : pivot(motions[a], motions[b], p1,
-                        Math.min(gyration[a], gyration[b]));
-                if (pivot != null) {
-                    p1 = pivot;
-                    p2 = new double[] {motions[a].applyX(pivot[0], pivot[1]), motions[a].applyY(pivot[0], pivot[1])};
-                }
-                joints.add(new Joint(joints.size() + 1, a, b, p1[0], p1[1], p2[0], p2[1]));
+        for (int[] ab : c1.touching()) {
+            int a = ab[0], b = ab[1];
+            if (c2.count(a, b) == 0) {
+                continue;
             }
+            double[] p1 = c1.mean(a, b);
+            double[] p2 = c2.mean(a, b);
+            double[] pivot = motions == null ? null : pivot(motions[a], motions[b], p1,
+                    Math.min(gyration[a], gyration[b]));
+            if (pivot != null) {
+                p1 = pivot;
+                p2 = new double[] {motions[a].applyX(pivot[0], pivot[1]), motions[a].applyY(pivot[0], pivot[1])};
+            }
+            joints.add(new Joint(joints.size() + 1, a, b, p1[0], p1[1], p2[0], p2[1]));
         }
         return joints;
     }
@@ -127,27 +126,86 @@ public final class JointEstimator {
         return v * v;
     }
 
-    /** For each label pair, the k closest point pairs seen so far, kept in flat arrays. */
+    /**
+     * For each label pair that touches, the k closest point pairs seen so
+     * far, kept in flat arrays. Only pairs that touch take room: a tree cut
+     * into hundreds of leaves has tens of thousands of label pairs, and a
+     * table over all of them would cost more to clear than to fill.
+     */
     private static final class ClosestPairs {
         private final int m;
         private final int k;
-        private final double[] dist;
-        private final double[] midX;
-        private final double[] midY;
-        private final int[] count;
+        /** Open addressing: label pair (a * m + b) + 1 per slot, 0 for empty, and its place in the arrays below. */
+        private int[] keys = new int[64];
+        private int[] places = new int[64];
+        private int pairs;
+        private double[] dist;
+        private double[] midX;
+        private double[] midY;
+        private int[] count;
 
         ClosestPairs(int partCount, int k) {
             this.m = partCount + 1;
             this.k = k;
-            dist = new double[m * m * k];
-            midX = new double[m * m * k];
-            midY = new double[m * m * k];
-            count = new int[m * m];
-            Arrays.fill(dist, Double.POSITIVE_INFINITY);
+            dist = new double[16 * k];
+            midX = new double[16 * k];
+            midY = new double[16 * k];
+            count = new int[16];
+        }
+
+        /** The place of label pair a, b; -1 when absent and not to be added. */
+        private int place(int a, int b, boolean add) {
+            int key = a * m + b + 1;
+            int mask = keys.length - 1;
+            for (int h = mix(key) & mask;; h = (h + 1) & mask) {
+                if (keys[h] == key) {
+                    return places[h];
+                }
+                if (keys[h] == 0) {
+                    if (!add) {
+                        return -1;
+                    }
+                    keys[h] = key;
+                    places[h] = pairs;
+                    grow();
+                    return pairs++;
+                }
+            }
+        }
+
+        private static int mix(int key) {
+            int h = key * 0x9E3779B9;
+            return h ^ (h >>> 16);
+        }
+
+        /** Room for one more pair, and a table at most half full. */
+        private void grow() {
+            if (pairs + 1 > count.length) {
+                count = Arrays.copyOf(count, 2 * count.length);
+                dist = Arrays.copyOf(dist, count.length * k);
+                midX = Arrays.copyOf(midX, count.length * k);
+                midY = Arrays.copyOf(midY, count.length * k);
+            }
+            if (2 * (pairs + 1) > keys.length) {
+                int[] oldKeys = keys, oldPlaces = places;
+                keys = new int[2 * oldKeys.length];
+                places = new int[keys.length];
+                int mask = keys.length - 1;
+                for (int s = 0; s < oldKeys.length; s++) {
+                    if (oldKeys[s] != 0) {
+                        int h = mix(oldKeys[s]) & mask;
+                        while (keys[h] != 0) {
+                            h = (h + 1) & mask;
+                        }
+                        keys[h] = oldKeys[s];
+                        places[h] = oldPlaces[s];
+                    }
+                }
+            }
         }
 
         void offer(int a, int b, double d2, double x, double y) {
-            int pair = a * m + b;
+            int pair = place(a, b, true);
             int base = pair * k;
             int n = count[pair];
             int slot;
@@ -171,11 +229,29 @@ public final class JointEstimator {
         }
 
         int count(int a, int b) {
-            return count[a * m + b];
+            int pair = place(a, b, false);
+            return pair < 0 ? 0 : count[pair];
+        }
+
+        /** The label pairs that touch, as {a, b}, in ascending order of a, then b. */
+        List<int[]> touching() {
+            int[] found = new int[pairs];
+            int f = 0;
+            for (int key : keys) {
+                if (key != 0) {
+                    found[f++] = key - 1;
+                }
+            }
+            Arrays.sort(found);
+            List<int[]> out = new ArrayList<>();
+            for (int key : found) {
+                out.add(new int[] {key / m, key % m});
+            }
+            return out;
         }
 
         double[] mean(int a, int b) {
-            int pair = a * m + b;
+            int pair = place(a, b, false);
             int n = count[pair];
             double sx = 0, sy = 0;
             for (int s = 0; s < n; s++) {
