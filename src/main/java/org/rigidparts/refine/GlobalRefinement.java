@@ -82,6 +82,11 @@ public final class GlobalRefinement {
     /** Per pose, each point's opposite hull point across the inside (OppositePoints), or -1. */
     private final int[][] opposite;
     /** Typical thickness of the object's limbs: the median length of the opposite points' chords, px, or 0. */
+    /**
+     * Per pose and point, the points whose labelling reads its label: those
+     * that list it as a neighbour or as their opposite point.
+     */
+    private final int[][][] dependents;
     private final double thickness;
     private final double tau;
     private final double smoothing;
@@ -116,6 +121,7 @@ public final class GlobalRefinement {
                     ? OppositePoints.find(poses[pose], silhouettes[pose], 1.5 * reach, linkRadius)
                     : null;
         }
+        this.dependents = new int[][][] {dependents(neighbours[0], opposite[0]), dependents(neighbours[1], opposite[1])};
         this.thickness = UnlinkedSets.medianChord(poses, opposite);
         this.tau = tau;
         this.smoothing = smoothing;
@@ -139,6 +145,7 @@ public final class GlobalRefinement {
         this.silhouettes = g.silhouettes;
         this.neighbours = g.neighbours;
         this.opposite = g.opposite;
+        this.dependents = g.dependents;
         this.thickness = g.thickness;
         this.tau = g.tau;
         this.smoothing = g.smoothing;
@@ -578,10 +585,21 @@ public final class GlobalRefinement {
         }
         int[][] nb = neighbours[pose];
         int[] opp = opposite[pose];
+        int[][] readers = dependents[pose];
         double[] votes = new double[stride];
+        // A point whose own label and whose neighbours' labels are as they were at its last
+        // visit would choose the same label again (the choice below is the cheapest, within
+        // the tolerance, from where it stands), so after the first sweep only points next to
+        // a move are visited: every sweep moves the same points as a full one.
+        boolean[] stale = new boolean[n];
+        Arrays.fill(stale, true);
         for (int sweep = 0; sweep < MAX_SWEEPS; sweep++) {
             int moves = 0;
             for (int i = 0; i < n; i++) {
+                if (!stale[i]) {
+                    continue;
+                }
+                stale[i] = false;
                 Arrays.fill(votes, 0);
                 for (int j : nb[i]) {
                     votes[labels[j]]++;
@@ -607,6 +625,9 @@ public final class GlobalRefinement {
                 if (best != labels[i]) {
                     labels[i] = best;
                     moves++;
+                    for (int r : readers[i]) {
+                        stale[r] = true;
+                    }
                 }
             }
             if (moves == 0) {
@@ -615,6 +636,34 @@ public final class GlobalRefinement {
             changed = true;
         }
         return changed;
+    }
+
+    /** For each point, the points that read its label (see {@link #dependents}). */
+    private static int[][] dependents(int[][] nb, int[] opp) {
+        int n = nb.length;
+        int[] count = new int[n];
+        for (int i = 0; i < n; i++) {
+            for (int j : nb[i]) {
+                count[j]++;
+            }
+            if (opp != null && opp[i] >= 0) {
+                count[opp[i]]++;
+            }
+        }
+        int[][] out = new int[n][];
+        for (int j = 0; j < n; j++) {
+            out[j] = new int[count[j]];
+            count[j] = 0;
+        }
+        for (int i = 0; i < n; i++) {
+            for (int j : nb[i]) {
+                out[j][count[j]++] = i;
+            }
+            if (opp != null && opp[i] >= 0) {
+                out[opp[i]][count[opp[i]]++] = i;
+            }
+        }
+        return out;
     }
 
     private int cheapest(double[] cost, int i, int stride, boolean[] alive) {
