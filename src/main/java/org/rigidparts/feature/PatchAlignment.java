@@ -158,18 +158,24 @@ final class PatchAlignment {
             }
         }
         double sx = src.points.x(i), sy = src.points.y(i);
-        Integer[] order = new Integer[keep.length];
-        for (int k = 0; k < keep.length; k++) {
-            order[k] = keep[k];
+        int m = keep.length;
+        int[] out = keep.clone();
+        double[] far = new double[m];
+        for (int k = 0; k < m; k++) {
+            far[k] = Math.hypot(src.points.x(out[k]) - sx, src.points.y(out[k]) - sy);
         }
-        Arrays.sort(order, (a, b) -> {
-            double da = Math.hypot(src.points.x(a) - sx, src.points.y(a) - sy);
-            double db = Math.hypot(src.points.x(b) - sx, src.points.y(b) - sy);
-            return da != db ? Double.compare(db, da) : Integer.compare(a, b);
-        });
-        int[] out = new int[keep.length];
-        for (int k = 0; k < out.length; k++) {
-            out[k] = order[k];
+        // insertion sort of at most PATCH_POINTS: farthest first, the lower index first among equals
+        for (int k = 1; k < m; k++) {
+            int id = out[k];
+            double d = far[k];
+            int j = k - 1;
+            while (j >= 0 && (far[j] < d || (far[j] == d && out[j] > id))) {
+                out[j + 1] = out[j];
+                far[j + 1] = far[j];
+                j--;
+            }
+            out[j + 1] = id;
+            far[j + 1] = d;
         }
         return out;
     }
