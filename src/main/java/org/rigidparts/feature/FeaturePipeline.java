@@ -51,7 +51,7 @@ public final class FeaturePipeline {
                 0, shared);
         List<DetectedPart> detected = seg.run();
 
-        timer.begin("Refining motions", 0.9);
+        timer.begin(REFINING, 0.9);
         int[] labels1 = seg.labels(1), labels2 = seg.labels(2);
         RigidTransform[] motions;
         List<Part> parts = new ArrayList<>();
@@ -72,7 +72,7 @@ public final class FeaturePipeline {
             }
             timer.begin("Last relabelling", 0.95);
             refined = relabelledAtJudgedCharge(g, o1, refined);
-            timer.begin("Refining motions", 0.95);
+            timer.begin(REFINING, 0.95);
             // parts the discovery found by a RANSAC restart hang on no link yet
             refined = linkedByContact(o1, refined, 2 * options.growRadius(r));
         }
@@ -114,6 +114,14 @@ public final class FeaturePipeline {
         progress.progress("Done", 1.0);
         return new FeatureResult(s, prep, diagnostics);
     }
+
+    /**
+     * The stage of a refinement (GlobalRefinement) and of the motions' last
+     * fits. Every discovery run is followed by one; begun after each, it
+     * keeps the refinement out of the discovery's last stage in --profile
+     * (matching or part detection, whichever the run ended in).
+     */
+    static final String REFINING = "Refining motions";
 
     /**
      * The hidden-point charge of the second search and of the final choice
@@ -237,6 +245,7 @@ public final class FeaturePipeline {
         IterativeSegmentation seg = new IterativeSegmentation(o2, o1, d2, d1, options, r, scale,
                 new FeatureDiagnostics(), timer, 0, shared);
         List<DetectedPart> detected = seg.run();
+        timer.begin(REFINING, 0.0); // the refinement below is not the discovery's last stage
         if (detected.isEmpty()) {
             return null;
         }
@@ -427,6 +436,7 @@ public final class FeaturePipeline {
                 IterativeSegmentation run = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
                         new FeatureDiagnostics(), own, variant, shared).withContactSites();
                 List<DetectedPart> found = run.run();
+                own.begin(REFINING, 0.0);
                 if (variant > 0 && !run.variantFound()) {
                     return null;
                 }
@@ -454,6 +464,7 @@ public final class FeaturePipeline {
         IterativeSegmentation alt = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
                 new FeatureDiagnostics(), timer, variant, shared);
         List<DetectedPart> found = alt.run();
+        timer.begin(REFINING, 0.0);
         if (!alt.variantFound()) {
             return null;
         }
@@ -499,6 +510,7 @@ public final class FeaturePipeline {
                             run.withContactSites();
                         }
                         List<DetectedPart> parts = run.run();
+                        own.begin(REFINING, 0.0);
                         return dropUnhinged(o1, refine(start.refinement, o1, parts, run.labels(1), run.labels(2)),
                                 options, r, scale);
                     });
