@@ -548,9 +548,10 @@ public final class FeaturePipeline {
             if (other == fused) {
                 continue;
             }
-            Refined candidate = linkedByContact(g, o1, g.fuse(fused.result, other.result), 2 * options.growRadius(r));
-            if (candidate.result.energy < fused.result.energy) {
-                fused = candidate;
+            // the joints by contact leave the energy as it is: only a fusion that wins needs them
+            GlobalRefinement.Result candidate = g.fuse(fused.result, other.result);
+            if (candidate.energy < fused.result.energy) {
+                fused = linkedByContact(g, o1, candidate, 2 * options.growRadius(r));
             }
         }
         return fused;
