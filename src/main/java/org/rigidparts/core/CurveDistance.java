@@ -156,6 +156,11 @@ public final class CurveDistance {
         right[i] = best[0];
     }
 
+    /** Widest gap a curve segment bridges, px. */
+    public double reach() {
+        return reach;
+    }
+
     public PointSet points() {
         return points;
     }

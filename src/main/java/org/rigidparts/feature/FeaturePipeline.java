@@ -58,8 +58,8 @@ public final class FeaturePipeline {
         List<Joint> joints;
         Refined refined = null;
         if (options.refine() && !detected.isEmpty()) {
-            double tau = residualThreshold(o1, o2, r);
-            GlobalRefinement g = refinement(o1, o2, options, r, tau);
+            GlobalRefinement g = refinement(o1, o2, options, r);
+            double tau = g.tau();
             refined = bothWays(g, o1, o2, d1, d2, detected, labels1, labels2, options, r, scale, tau, timer, shared);
             // The same search once more with hidden points charged less, judged at that charge: a
             // cheap hidden point misleads the search's own choices but judges finished results better.
@@ -249,8 +249,8 @@ public final class FeaturePipeline {
         if (detected.isEmpty()) {
             return null;
         }
-        double tau = residualThreshold(o2, o1, r);
-        GlobalRefinement back = refinement(o2, o1, options, r, tau).withHiddenCharge(g.hiddenCharge());
+        GlobalRefinement back = refinement(o2, o1, options, r).withHiddenCharge(g.hiddenCharge());
+        double tau = back.tau();
         Refined found = searched(back, o2, o1, d2, d1, detected, seg.labels(1), seg.labels(2), options, r, scale,
                 tau, timer, shared);
         RigidTransform[] motions = new RigidTransform[found.result.motions.length];
@@ -357,10 +357,11 @@ public final class FeaturePipeline {
      * hull neighbours, opposite points, silhouettes), so one serves every
      * segmentation of the pair, side by side too: it is never changed.
      */
-    private static GlobalRefinement refinement(PointSet o1, PointSet o2, SegmentationOptions options, double r,
-            double tau) {
+    private static GlobalRefinement refinement(PointSet o1, PointSet o2, SegmentationOptions options, double r) {
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
-        return new GlobalRefinement(o1, o2, tau, options.growRadius(r), CURVE_REACH * r, SMOOTHING,
+        // the curves tau is measured on are the refinement's own: made once
+        CurveDistance c1 = new CurveDistance(o1, CURVE_REACH * r), c2 = new CurveDistance(o2, CURVE_REACH * r);
+        return new GlobalRefinement(c1, c2, residualThreshold(c1, c2), options.growRadius(r), SMOOTHING,
                 MERGE_SHARE * Math.min(min1, min2), min1, min2, LINK_SHARE * PreparedPair.gyration(o1));
     }
 
@@ -860,8 +861,7 @@ public final class FeaturePipeline {
         int[] l2 = PreparedPair.carry(working.object(2), found.result.labels2, f2, working.resolution());
         List<double[]> at = found.jointPositions();
         double r = target.resolution();
-        return refine(refinement(f1, f2, options, r, residualThreshold(f1, f2, r)), f1, found.result.motions,
-                found.links, at, l1, l2);
+        return refine(refinement(f1, f2, options, r), f1, found.result.motions, found.links, at, l1, l2);
     }
 
     /**
@@ -886,9 +886,8 @@ public final class FeaturePipeline {
      * at least a pixel. It does not depend on any detection, so segmentations
      * from different first parts are judged alike.
      */
-    static double residualThreshold(PointSet o1, PointSet o2, double r) {
-        double rough = Math.max(new CurveDistance(o1, CURVE_REACH * r).roughness(),
-                new CurveDistance(o2, CURVE_REACH * r).roughness());
+    static double residualThreshold(CurveDistance c1, CurveDistance c2) {
+        double rough = Math.max(c1.roughness(), c2.roughness());
         return Math.max(1.0, RESIDUAL_FACTOR * rough);
     }
 

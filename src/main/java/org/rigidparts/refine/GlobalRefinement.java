@@ -108,10 +108,25 @@ public final class GlobalRefinement {
      */
     public GlobalRefinement(PointSet pose1, PointSet pose2, double tau, double neighbourRadius, double reach,
             double smoothing, double mergeCost, int minPart1, int minPart2, double linkRadius) {
+        this(new CurveDistance(pose1, reach), new CurveDistance(pose2, reach), tau, neighbourRadius, smoothing,
+                mergeCost, minPart1, minPart2, linkRadius);
+    }
+
+    /**
+     * As above, on the curves of both poses made already (the pipeline
+     * measures the hulls' roughness on them for tau); the reach is theirs.
+     */
+    public GlobalRefinement(CurveDistance curve1, CurveDistance curve2, double tau, double neighbourRadius,
+            double smoothing, double mergeCost, int minPart1, int minPart2, double linkRadius) {
+        if (curve1.reach() != curve2.reach()) {
+            throw new IllegalArgumentException("both curves need the same reach");
+        }
+        PointSet pose1 = curve1.points(), pose2 = curve2.points();
+        double reach = curve1.reach();
         this.linkRadius = linkRadius;
         this.poses = new PointSet[] {pose1, pose2};
         this.reach = reach;
-        this.curves = new CurveDistance[] {new CurveDistance(pose1, reach), new CurveDistance(pose2, reach)};
+        this.curves = new CurveDistance[] {curve1, curve2};
         // discs of half the reach close every gap a curve segment bridges
         this.silhouettes = new Silhouette[] {pose1.silhouette(reach / 2), pose2.silhouette(reach / 2)};
         this.neighbours = new int[][][] {neighbourLists(pose1, neighbourRadius), neighbourLists(pose2, neighbourRadius)};
@@ -169,6 +184,11 @@ public final class GlobalRefinement {
     }
 
     /** What the energy charges for a hidden point, in points. */
+    /** The residual at which a point counts as unexplained, px. */
+    public double tau() {
+        return tau;
+    }
+
     public double hiddenCharge() {
         return hiddenCharge;
     }
