@@ -253,9 +253,12 @@ public final class Icp {
         return out;
     }
 
-    /** The reported trimmed error's value, by selection instead of a sort; leaves d2 as it was. */
+    /**
+     * The reported trimmed error's value, by selection instead of a sort. It
+     * reorders d2, which the next round's association fills anew.
+     */
     private double smallestMean(double[] d2) {
-        double[] v = d2.clone();
+        double[] v = d2;
         int keep = trim > 0 ? Math.max(1, (int) Math.ceil((1 - trim) * v.length)) : v.length;
         if (keep < v.length) {
             Select.kth(v, keep - 1);
