@@ -57,7 +57,8 @@ final class LinkedPartSearch {
         int n = src.size();
         double[] w = weights(src, gx, gy);
         double[] cut = {3 * tau, 2 * tau, 1.5 * tau, tau};
-        dst.bound(cut[0]); // the first level scores up to 3,528 candidates at this cut
+        // the first level scores up to 3,528 candidates at this cut; the finer levels read it too
+        org.rigidparts.core.DistanceBound wide = dst.bound(cut[0]);
         // Level 0: 7 x 7 pivots, 72 angles. The best few distinct angles are refined separately,
         // since the loose cut-off of the first level can rank the right answer second.
         double step0 = reach / 3;
@@ -71,7 +72,7 @@ final class LinkedPartSearch {
                 for (int k = 0; k < 72; k++) {
                     double a = -Math.PI + k * Math.toRadians(5);
                     double limit = limit(seeds, a);
-                    double c = cost(src, dst, about(px, py, parent, a), w, cut[0], limit);
+                    double c = cost(src, dst, about(px, py, parent, a), w, cut[0], limit, wide);
                     if (c < limit) {
                         offer(seeds, new double[] {px, py, a, c});
                     }
@@ -96,7 +97,7 @@ final class LinkedPartSearch {
                         }
                         for (int k = -2; k <= 2; k++) {
                             double a = ca + k * angleStep;
-                            double c = cost(src, dst, about(px, py, parent, a), w, cut[level], b[3]);
+                            double c = cost(src, dst, about(px, py, parent, a), w, cut[level], b[3], wide);
                             if (c < b[3]) {
                                 b = new double[] {px, py, a, c};
                             }
@@ -229,8 +230,11 @@ final class LinkedPartSearch {
      * only lose to the one it is compared with, and most wrong turns are
      * given up after a few points.
      */
-    private static double cost(Subset src, Subset dst, RigidTransform t, double[] w, double cut, double limit) {
+    private static double cost(Subset src, Subset dst, RigidTransform t, double[] w, double cut, double limit,
+            org.rigidparts.core.DistanceBound wide) {
         org.rigidparts.core.DistanceBound bound = dst.boundIfMade(cut);
+        // a raster of this cut or a wider one tells where no point lies within the cut
+        org.rigidparts.core.DistanceBound beyond = bound != null ? bound : wide != null && wide.cap() >= cut ? wide : null;
         if (bound != null && limit < Double.POSITIVE_INFINITY) {
             // the bounds' sum first: each term is at most the true one, so reaching the limit here
             // means the true sum reaches it too, and the candidate costs no query
@@ -253,9 +257,9 @@ final class LinkedPartSearch {
             }
             double x = t.applyX(src.points.x(i), src.points.y(i));
             double y = t.applyY(src.points.x(i), src.points.y(i));
-            // where the raster says no point lies within the cut, a query would find none: the
-            // term is the cut's, and most wrong turns carry many points there
-            int j = bound != null && bound.within(x, y) == 0 ? -1 : dst.index.nearestWithin(x, y, cut);
+            // where the raster says no point lies within its cap, and so within the cut, a query
+            // would find none: the term is the cut's, and most wrong turns carry many points there
+            int j = beyond != null && beyond.within(x, y) == 0 ? -1 : dst.index.nearestWithin(x, y, cut);
             double dx = j < 0 ? 0 : dst.points.x(j) - x, dy = j < 0 ? 0 : dst.points.y(j) - y;
             e += w[i] * (j < 0 ? c2 : Math.min(dx * dx + dy * dy, c2));
             if (e >= limit) {
