@@ -234,7 +234,8 @@ final class LinkedPartSearch {
             org.rigidparts.core.DistanceBound wide) {
         org.rigidparts.core.DistanceBound bound = dst.boundIfMade(cut);
         // a raster of this cut or a wider one tells where no point lies within the cut
-        org.rigidparts.core.DistanceBound beyond = bound != null ? bound : wide != null && wide.cap() >= cut ? wide : null;
+        org.rigidparts.core.DistanceBound beyond = bound != null ? bound
+                : wide != null && wide.cap() >= cut ? wide : null;
         if (bound != null && limit < Double.POSITIVE_INFINITY) {
             // the bounds' sum first: each term is at most the true one, so reaching the limit here
             // means the true sum reaches it too, and the candidate costs no query
