@@ -136,7 +136,8 @@ public final class GlobalRefinement {
                     ? OppositePoints.find(poses[pose], silhouettes[pose], 1.5 * reach, linkRadius)
                     : null;
         }
-        this.dependents = new int[][][] {dependents(neighbours[0], opposite[0]), dependents(neighbours[1], opposite[1])};
+        this.dependents = new int[][][] {dependents(neighbours[0], opposite[0]),
+            dependents(neighbours[1], opposite[1])};
         this.thickness = UnlinkedSets.medianChord(poses, opposite);
         this.tau = tau;
         this.smoothing = smoothing;
