@@ -27,14 +27,11 @@ final class DistanceTable implements FeatureMatcher.PairDistance {
             return null;
         }
         double[] t = new double[n1 * n2];
-        long[] used1 = HistogramDistance.usedBins(d1.histograms, bins);
-        long[] used2 = HistogramDistance.usedBins(d2.histograms, bins);
+        HistogramRows rows = new HistogramRows(d2.histograms, org.rigidparts.core.IntList.range(n2), bins, distance);
+        double[] row = new double[n2];
         for (int a = 0; a < n1; a++) {
-            for (int b = 0; b < n2; b++) {
-                t[a * n2 + b] = used1 == null
-                        ? distance.between(d1.histograms, a * bins, d2.histograms, b * bins, bins)
-                        : distance.between(d1.histograms, a * bins, d2.histograms, b * bins, used1[a] | used2[b]);
-            }
+            rows.row(d1.histograms, a * bins, row);
+            System.arraycopy(row, 0, t, a * n2, n2);
         }
         return new DistanceTable(t, n2);
     }

@@ -18,11 +18,9 @@ public final class FeatureMatcher {
      */
     public static Correspondences reciprocal(double[] f1, int[] cand1, double[] f2, int[] cand2, int bins,
             HistogramDistance distance) {
-        long[] used1 = HistogramDistance.usedBins(f1, bins), used2 = HistogramDistance.usedBins(f2, bins);
-        if (used1 == null) {
-            return reciprocal(cand1, cand2, (a, b) -> distance.between(f1, a * bins, f2, b * bins, bins));
-        }
-        return reciprocal(cand1, cand2, (a, b) -> distance.between(f1, a * bins, f2, b * bins, used1[a] | used2[b]));
+        HistogramRows rows = new HistogramRows(f2, cand2, bins, distance);
+        return reciprocal(cand1.length, cand2.length, (a, out) -> rows.row(f1, cand1[a] * bins, out),
+                cand1, cand2);
     }
 
     /** The distance between pose-1 point a and pose-2 point b. */
@@ -32,7 +30,20 @@ public final class FeatureMatcher {
 
     /** As above, with the distances from {@code distance}, e.g. a {@link DistanceTable}. */
     static Correspondences reciprocal(int[] cand1, int[] cand2, PairDistance distance) {
-        int n1 = cand1.length, n2 = cand2.length;
+        return reciprocal(cand1.length, cand2.length, (a, out) -> {
+            int pa = cand1[a];
+            for (int b = 0; b < out.length; b++) {
+                out[b] = distance.between(pa, cand2[b]);
+            }
+        }, cand1, cand2);
+    }
+
+    /** Fills {@code out} with the distances from the a-th pose-1 candidate to every pose-2 candidate. */
+    private interface Row {
+        void fill(int a, double[] out);
+    }
+
+    private static Correspondences reciprocal(int n1, int n2, Row rows, int[] cand1, int[] cand2) {
         int[] best12 = new int[n1];
         double[] best12d = new double[n1];
         int[] best21 = new int[n2];
@@ -41,10 +52,11 @@ public final class FeatureMatcher {
         java.util.Arrays.fill(best21d, Double.POSITIVE_INFINITY);
         java.util.Arrays.fill(best12, -1);
         java.util.Arrays.fill(best21, -1);
+        double[] row = new double[n2];
         for (int a = 0; a < n1; a++) {
-            int pa = cand1[a];
+            rows.fill(a, row);
             for (int b = 0; b < n2; b++) {
-                double d = distance.between(pa, cand2[b]);
+                double d = row[b];
                 if (d < best12d[a]) {
                     best12d[a] = d;
                     best12[a] = b;
