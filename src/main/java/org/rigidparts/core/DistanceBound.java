@@ -43,7 +43,13 @@ public final class DistanceBound {
     private final int ny;
     private final int tilesX;
     private final double levelBound;
-    /** Per tile of the box, its place among the stored tiles, or -1 when no point is within reach of it. */
+    /**
+     * Per tile of the box, its place among the stored tiles; 0, a tile of
+     * its own that holds the answers of a place far from every point, when
+     * no point is within reach of it. A lookup then reads a cell whether or
+     * not its tile is stored, with no branch that a hypothesis landing now
+     * near and now far from the points would mispredict.
+     */
     private final int[] tileOf;
     /** Per cell of the stored tiles: the bound's level. */
     private final byte[] level;
@@ -84,8 +90,8 @@ public final class DistanceBound {
         double reach2 = reach * reach;
         int span = (int) Math.ceil(reach / side) + 1;
         tileOf = new int[tilesX * tilesY];
-        java.util.Arrays.fill(tileOf, -1);
-        int stored = 0;
+        int stored = 1; // tile 0 is the far tile
+
         int n = points.size();
         int[] gx = new int[n], gy = new int[n];
         for (int i = 0; i < n; i++) {
@@ -95,7 +101,7 @@ public final class DistanceBound {
             int ty0 = Math.max(0, gy[i] - span) >> TILE_SHIFT, ty1 = Math.min(ny - 1, gy[i] + span) >> TILE_SHIFT;
             for (int ty = ty0; ty <= ty1; ty++) {
                 for (int tx = tx0; tx <= tx1; tx++) {
-                    if (tileOf[ty * tilesX + tx] < 0) {
+                    if (tileOf[ty * tilesX + tx] == 0) {
                         tileOf[ty * tilesX + tx] = stored++;
                     }
                 }
@@ -139,17 +145,17 @@ public final class DistanceBound {
         return cap;
     }
 
-    /** The stored cell (x, y), or -1 when its tile is not stored: no point is within reach of it. */
+    /** The stored cell (x, y), a cell of the far tile when no point is within reach of it. */
     private int slot(int x, int y) {
         int t = tileOf[(y >> TILE_SHIFT) * tilesX + (x >> TILE_SHIFT)];
-        return t < 0 ? -1 : t << 2 * TILE_SHIFT | (y & TILE_MASK) << TILE_SHIFT | (x & TILE_MASK);
+        return t << 2 * TILE_SHIFT | (y & TILE_MASK) << TILE_SHIFT | (x & TILE_MASK);
     }
 
     private static int cells(double extent, double side) {
         return Math.max(1, (int) Math.ceil(extent / side));
     }
 
-    /** The stored cell under (x, y); -1 for a cell no point reaches, -2 beyond the raster or for NaN. */
+    /** The stored cell under (x, y) (see {@link #slot}); -1 beyond the raster, -2 for NaN. */
     private int cellAt(double x, double y) {
         double fx = (x - originX) * inverseCell, fy = (y - originY) * inverseCell;
         if (!(fx >= 0 && fy >= 0 && fx < nx && fy < ny)) {
