@@ -114,7 +114,14 @@ public final class DistanceBound {
             double px = points.x(i), py = points.y(i);
             for (int y = Math.max(0, gy[i] - span); y <= Math.min(ny - 1, gy[i] + span); y++) {
                 double dy = originY + (y + 0.5) * side - py;
-                for (int x = Math.max(0, gx[i] - span); x <= Math.min(nx - 1, gx[i] + span); x++) {
+                // only the row's cells whose centre may lie within the reach: a centre farther
+                // away keeps the reach it starts at either way; a cell to spare on each side
+                // absorbs the rounding
+                double half = Math.sqrt(Math.max(0, reach2 - dy * dy)) * inverseCell;
+                double centre = (px - originX) * inverseCell - 0.5;
+                int xa = Math.max(Math.max(0, gx[i] - span), (int) Math.floor(centre - half) - 1);
+                int xb = Math.min(Math.min(nx - 1, gx[i] + span), (int) Math.ceil(centre + half) + 1);
+                for (int x = xa; x <= xb; x++) {
                     double dx = originX + (x + 0.5) * side - px;
                     double d2 = dx * dx + dy * dy;
                     int c = slot(x, y);
