@@ -142,9 +142,32 @@ public final class ScalingRun {
     }
 
     static String machine() {
-        return String.format(Locale.ROOT, "%d cores, %s %s, %s", Runtime.getRuntime().availableProcessors(),
-                System.getProperty("java.vm.name"), System.getProperty("java.version"),
-                System.getProperty("os.name") + " " + System.getProperty("os.arch"));
+        String cpu = cpuModel();
+        return String.format(Locale.ROOT, "%d cores%s, %s %s, %s", Runtime.getRuntime().availableProcessors(),
+                cpu.isEmpty() ? "" : " (" + cpu + ")", System.getProperty("java.vm.name"),
+                System.getProperty("java.version"), System.getProperty("os.name") + " " + System.getProperty("os.arch"));
+    }
+
+    /**
+     * The processor's model name from /proc/cpuinfo, or "" where there is
+     * none: the tables' numbers belong to a machine, and a shared one may
+     * change processors between runs.
+     */
+    static String cpuModel() {
+        java.nio.file.Path info = java.nio.file.Paths.get("/proc/cpuinfo");
+        if (!java.nio.file.Files.isReadable(info)) {
+            return "";
+        }
+        try {
+            for (String line : java.nio.file.Files.readAllLines(info)) {
+                if (line.startsWith("model name")) {
+                    return line.substring(line.indexOf(':') + 1).trim();
+                }
+            }
+        } catch (java.io.IOException | RuntimeException e) {
+            return "";
+        }
+        return "";
     }
 
     private static String scalingTable(int[] points, double[][] millis, double[][] heapMb, Method[] methods) {
