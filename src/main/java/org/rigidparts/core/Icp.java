@@ -274,10 +274,11 @@ public final class Icp {
             double[] d2) {
         PointSet dst = dstIndex.points();
         double sum = 0;
+        KdTree.Query q = new KdTree.Query();
         for (int i = 0; i < src.size(); i++) {
             double x = t.applyX(src.x(i), src.y(i));
             double y = t.applyY(src.x(i), src.y(i));
-            int j = dstIndex.nearestFrom(x, y, guess == null ? -1 : guess[i]);
+            int j = dstIndex.nearestFrom(x, y, guess == null ? -1 : guess[i], q);
             match[i] = j;
             double dx = dst.x(j) - x, dy = dst.y(j) - y;
             double e = dx * dx + dy * dy;
@@ -305,8 +306,9 @@ public final class Icp {
         // only unbounded queries: a tree alone answers them, no grid needed
         KdTree movedIndex = new KdTree(moved);
         double[] d2 = new double[dst.size()];
+        KdTree.Query q = new KdTree.Query();
         for (int j = 0; j < dst.size(); j++) {
-            int i = movedIndex.nearest(dst.x(j), dst.y(j), -1, Double.POSITIVE_INFINITY);
+            int i = movedIndex.nearest(dst.x(j), dst.y(j), -1, Double.POSITIVE_INFINITY, q);
             double dx = moved.x(i) - dst.x(j), dy = moved.y(i) - dst.y(j);
             d2[j] = dx * dx + dy * dy;
         }

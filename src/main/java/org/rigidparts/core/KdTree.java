@@ -128,10 +128,20 @@ public final class KdTree {
      * is.
      */
     public int nearest(double qx, double qy, int exclude, double maxDistance) {
+        return nearest(qx, qy, exclude, maxDistance, new Query());
+    }
+
+    /**
+     * As {@link #nearest(double, double, int, double)}, with a query object
+     * the caller reuses for its many queries: the recursive search keeps it
+     * from being optimised away, and ICP asks tens of thousands of queries
+     * per pose pair.
+     */
+    public int nearest(double qx, double qy, int exclude, double maxDistance, Query q) {
         if (nodes == 0) {
             return -1;
         }
-        Query q = new Query(qx, qy, exclude, -1, maxDistance * maxDistance);
+        q.set(qx, qy, exclude, -1, maxDistance * maxDistance);
         search(0, q);
         return q.best;
     }
@@ -142,6 +152,11 @@ public final class KdTree {
      * ICP, say), or -1, only lets the search skip branches sooner.
      */
     public int nearestFrom(double qx, double qy, int guess) {
+        return nearestFrom(qx, qy, guess, new Query());
+    }
+
+    /** As {@link #nearestFrom(double, double, int)}, with a reused query object (see {@link #nearest(double, double, int, double, Query)}). */
+    public int nearestFrom(double qx, double qy, int guess, Query q) {
         if (nodes == 0) {
             return -1;
         }
@@ -150,20 +165,23 @@ public final class KdTree {
             double dx = points.x(guess) - qx, dy = points.y(guess) - qy;
             bound = dx * dx + dy * dy;
         }
-        Query q = new Query(qx, qy, -1, guess, bound);
+        q.set(qx, qy, -1, guess, bound);
         search(0, q);
         return q.best;
     }
 
-    /** One query's place and best answer so far (-1 with the bound as its squared distance). */
-    private static final class Query {
-        final double x;
-        final double y;
-        final int exclude;
+    /**
+     * One query's place and best answer so far (-1 with the bound as its
+     * squared distance). One object serves one thread's queries in turn.
+     */
+    public static final class Query {
+        double x;
+        double y;
+        int exclude;
         int best;
         double bestD2;
 
-        Query(double x, double y, int exclude, int best, double bestD2) {
+        void set(double x, double y, int exclude, int best, double bestD2) {
             this.x = x;
             this.y = y;
             this.exclude = exclude;

@@ -94,6 +94,22 @@ class KdTreeTest {
     }
 
     @Test
+    void aReusedQueryObjectGivesEachQueryItsOwnAnswer() {
+        Random r = new Random(13);
+        int n = 400;
+        PointSet p = integerPoints(r, n, 30, 30);
+        KdTree tree = new KdTree(p);
+        KdTree.Query q = new KdTree.Query();
+        for (int t = 0; t < 2000; t++) {
+            double qx = r.nextDouble() * 40 - 5, qy = r.nextDouble() * 40 - 5;
+            int exclude = t % 3 == 0 ? r.nextInt(n) : -1, guess = t % 4 == 0 ? -1 : r.nextInt(n);
+            double bound = t % 2 == 0 ? Double.POSITIVE_INFINITY : r.nextDouble() * 6;
+            assertEquals(bruteForce(p, qx, qy, exclude, bound), tree.nearest(qx, qy, exclude, bound, q));
+            assertEquals(tree.nearest(qx, qy, -1, Double.POSITIVE_INFINITY), tree.nearestFrom(qx, qy, guess, q));
+        }
+    }
+
+    @Test
     void emptyAndSingleSets() {
         assertEquals(-1, new KdTree(new PointSet(new double[0], new double[0])).nearest(0, 0, -1,
                 Double.POSITIVE_INFINITY));
