@@ -37,11 +37,13 @@ class KdTreeTest {
         int n = 700;
         PointSet p = integerPoints(r, n, 40, 25);
         KdTree tree = new KdTree(p);
+        KdTree.Query reused = new KdTree.Query(); // one object for every query, as ICP passes it
         for (int t = 0; t < 2000; t++) {
             double qx = r.nextInt(60) - 10, qy = r.nextInt(45) - 10;
             int exclude = t % 3 == 0 ? r.nextInt(n) : -1;
-            assertEquals(bruteForce(p, qx, qy, exclude, Double.POSITIVE_INFINITY),
-                    tree.nearest(qx, qy, exclude, Double.POSITIVE_INFINITY), "query " + qx + "," + qy);
+            int expected = bruteForce(p, qx, qy, exclude, Double.POSITIVE_INFINITY);
+            assertEquals(expected, tree.nearest(qx, qy, exclude, Double.POSITIVE_INFINITY), "query " + qx + "," + qy);
+            assertEquals(expected, tree.nearest(qx, qy, exclude, Double.POSITIVE_INFINITY, reused));
         }
     }
 
@@ -55,9 +57,11 @@ class KdTreeTest {
         assertEquals(2, tree.nearest(10, 0, 1, 1.0));
         Random r = new Random(5);
         PointSet q = new PointSet(new double[] {1, 2, 3}, new double[] {1, 2, 3});
+        KdTree.Query reused = new KdTree.Query();
         for (int t = 0; t < 100; t++) {
             double qx = r.nextDouble() * 6 - 1, qy = r.nextDouble() * 6 - 1, bound = r.nextDouble() * 3;
             assertEquals(bruteForce(q, qx, qy, -1, bound), new KdTree(q).nearest(qx, qy, -1, bound));
+            assertEquals(bruteForce(q, qx, qy, -1, bound), new KdTree(q).nearest(qx, qy, -1, bound, reused));
         }
     }
 
@@ -86,26 +90,13 @@ class KdTreeTest {
         int n = 500;
         PointSet p = integerPoints(r, n, 30, 30);
         KdTree tree = new KdTree(p);
+        KdTree.Query reused = new KdTree.Query();
         for (int t = 0; t < 2000; t++) {
             double qx = r.nextDouble() * 40 - 5, qy = r.nextDouble() * 40 - 5;
             int guess = t % 4 == 0 ? -1 : r.nextInt(n);
-            assertEquals(tree.nearest(qx, qy, -1, Double.POSITIVE_INFINITY), tree.nearestFrom(qx, qy, guess));
-        }
-    }
-
-    @Test
-    void aReusedQueryObjectGivesEachQueryItsOwnAnswer() {
-        Random r = new Random(13);
-        int n = 400;
-        PointSet p = integerPoints(r, n, 30, 30);
-        KdTree tree = new KdTree(p);
-        KdTree.Query q = new KdTree.Query();
-        for (int t = 0; t < 2000; t++) {
-            double qx = r.nextDouble() * 40 - 5, qy = r.nextDouble() * 40 - 5;
-            int exclude = t % 3 == 0 ? r.nextInt(n) : -1, guess = t % 4 == 0 ? -1 : r.nextInt(n);
-            double bound = t % 2 == 0 ? Double.POSITIVE_INFINITY : r.nextDouble() * 6;
-            assertEquals(bruteForce(p, qx, qy, exclude, bound), tree.nearest(qx, qy, exclude, bound, q));
-            assertEquals(tree.nearest(qx, qy, -1, Double.POSITIVE_INFINITY), tree.nearestFrom(qx, qy, guess, q));
+            int expected = tree.nearest(qx, qy, -1, Double.POSITIVE_INFINITY);
+            assertEquals(expected, tree.nearestFrom(qx, qy, guess));
+            assertEquals(expected, tree.nearestFrom(qx, qy, guess, reused));
         }
     }
 
