@@ -314,10 +314,27 @@ final class LrpRansac {
         int stride = Math.max(1, n / 200);
         int hits = 0;
         org.rigidparts.core.DistanceBound bound = dst.boundIfMade(tau);
-        for (int i = 0; i < n; i += stride) {
-            double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
-            int sure = bound == null ? -1 : bound.within(x, y);
-            hits += (sure >= 0 ? sure == 1 : dst.index.anyWithin(x, y, tau)) ? 1 : 0;
+        if (bound == null) {
+            for (int i = 0; i < n; i += stride) {
+                double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
+                hits += dst.index.anyWithin(x, y, tau) ? 1 : 0;
+            }
+        } else {
+            // as in Overlap#within: the sure answers first without a branch, then the open ones
+            int[] open = Overlap.scratch((n + stride - 1) / stride);
+            int opened = 0;
+            for (int i = 0; i < n; i += stride) {
+                int sure = bound.within(t.applyX(src.points.x(i), src.points.y(i)),
+                        t.applyY(src.points.x(i), src.points.y(i)));
+                hits += sure == 1 ? 1 : 0;
+                open[opened] = i;
+                opened += sure < 0 ? 1 : 0;
+            }
+            for (int k = 0; k < opened; k++) {
+                int i = open[k];
+                double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
+                hits += dst.index.anyWithin(x, y, tau) ? 1 : 0;
+            }
         }
         return hits * (double) n / ((n + stride - 1) / stride);
     }

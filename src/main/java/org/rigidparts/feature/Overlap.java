@@ -136,15 +136,56 @@ final class Overlap {
      * Subset#bound), they answer most points without a query.
      */
     private static boolean[] within(PointSet src, RigidTransform t, Subset d, double tau) {
-        boolean[] mask = new boolean[src.size()];
+        int n = src.size();
+        boolean[] mask = new boolean[n];
         org.rigidparts.core.DistanceBound bound = d.boundIfMade(tau);
-        for (int i = 0; i < src.size(); i++) {
-            double x = t.applyX(src.x(i), src.y(i)), y = t.applyY(src.x(i), src.y(i));
-            int sure = bound == null ? -1 : bound.within(x, y);
-            mask[i] = sure >= 0 ? sure == 1 : d.index.anyWithin(x, y, tau);
+        if (bound == null) {
+            for (int i = 0; i < n; i++) {
+                mask[i] = d.index.anyWithin(t.applyX(src.x(i), src.y(i)), t.applyY(src.x(i), src.y(i)), tau);
+            }
+            return mask;
+        }
+        // the sure answers first, with no branch on them, then a query for each point left open:
+        // a branch per point on a mix of sure and open answers would be mispredicted often
+        int[] open = scratch(n);
+        int opened = 0;
+        for (int i = 0; i < n; i++) {
+            int sure = bound.within(t.applyX(src.x(i), src.y(i)), t.applyY(src.x(i), src.y(i)));
+            mask[i] = sure == 1;
+            open[opened] = i;
+            opened += sure < 0 ? 1 : 0;
+        }
+        for (int k = 0; k < opened; k++) {
+            int i = open[k];
+            mask[i] = d.index.anyWithin(t.applyX(src.x(i), src.y(i)), t.applyY(src.x(i), src.y(i)), tau);
         }
         return mask;
     }
+
+    /**
+     * A buffer of at least n ints, this thread's own, which its caller
+     * uses before it asks again: RANSAC tests thousands of motions one
+     * after another, and a fresh buffer each time is kilobytes to clear and
+     * collect per motion (1 % of puppet-arms-dense's time). Each thread keeps
+     * one of at most {@link #KEPT_SCRATCH} ints; larger sets, which only
+     * the thesis's all-points settings give, get a fresh one.
+     */
+    static int[] scratch(int n) {
+        if (n > KEPT_SCRATCH) {
+            return new int[n];
+        }
+        int[] b = SCRATCH.get();
+        if (b.length < n) {
+            b = new int[KEPT_SCRATCH];
+            SCRATCH.set(b);
+        }
+        return b;
+    }
+
+    /** Ints a thread keeps for {@link #scratch}, 16 KB: four times the default working set. */
+    static final int KEPT_SCRATCH = 4096;
+
+    private static final ThreadLocal<int[]> SCRATCH = ThreadLocal.withInitial(() -> new int[0]);
 
     private static int[] largest(Subset s, double radius, boolean[] mask) {
         PointSet p = s.points;
