@@ -136,13 +136,20 @@ public final class DistanceBound {
         java.util.Arrays.fill(level, (byte) LEVELS);
         // the margins keep a sure answer sure under the rounding of the floats and of a query's own sum
         double inside = cap * (1 - MARGIN), outside = cap * (1 + MARGIN);
+        // "surely within" is upper = sqrt(centre2 / FLOAT_SAFETY) + halfDiagonal <= inside, tested
+        // on the squares with no second root: the margins dwarf the roundings either way
+        double sureInside2 = inside > halfDiagonal ? (inside - halfDiagonal) * (inside - halfDiagonal) : -1;
+        double stored2 = reach2 * FLOAT_SAFETY;
         for (int c = 0; c < centre2.length; c++) {
-            double d2 = centre2[c] * FLOAT_SAFETY;
-            if (d2 < reach2 * FLOAT_SAFETY) {
-                double lower = Math.max(0, Math.sqrt(d2) - halfDiagonal);
-                level[c] = (byte) (int) Math.floor(LEVELS * Math.min(lower * lower / cap2, 1.0));
-                double upper = Math.sqrt(centre2[c] / FLOAT_SAFETY) + halfDiagonal;
-                within[c] = (byte) (upper <= inside ? 1 : lower >= outside ? 0 : -1);
+            float f = centre2[c];
+            double d2 = f * FLOAT_SAFETY;
+            if (d2 < stored2) {
+                double root = Math.sqrt(d2);
+                double lower = root > halfDiagonal ? root - halfDiagonal : 0;
+                double share = lower * lower / cap2;
+                // the cast truncates, which is the floor of a number that is never negative
+                level[c] = (byte) (int) (LEVELS * (share < 1.0 ? share : 1.0));
+                within[c] = (byte) (f / FLOAT_SAFETY <= sureInside2 ? 1 : lower >= outside ? 0 : -1);
             }
         }
     }

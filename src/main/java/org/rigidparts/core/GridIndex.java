@@ -420,12 +420,14 @@ public final class GridIndex {
     }
 
     /**
-     * A 2-d tree over the same points, for ICP (see Icp), built when first
-     * asked for; like {@link #wider()} two threads may both build it. The
-     * grid's own queries do not use it: most of them are near a point, where
-     * a few cells answer faster than a descent of the tree.
+     * A 2-d tree over the same points, for callers whose nearest queries may
+     * lie far from every point (ICP, see Icp; the thesis's joint rotation),
+     * built when first asked for; like {@link #wider()} two threads may both
+     * build it. Its answers are the grid's, ties included. The grid's own
+     * queries do not use it: most of them are near a point, where a few
+     * cells answer faster than a descent of the tree.
      */
-    KdTree tree() {
+    public KdTree tree() {
         KdTree t = tree;
         if (t == null) {
             t = new KdTree(points);

@@ -126,6 +126,13 @@ final class JointRotation {
         }
         // A pivot far from the cluster leaves (almost) no point with weight: no evidence at all.
         final double norm = counted >= Math.max(3, n / 5) ? wsum : Double.NaN;
+        // Unbounded queries, far from every point at a wrong angle: the grid's ring search would
+        // widen across the canvas where the tree descends. Each point's answer at the angle
+        // tried before guides its next query (the same answer, found sooner).
+        org.rigidparts.core.KdTree tree = dstIndex.tree();
+        org.rigidparts.core.KdTree.Query query = new org.rigidparts.core.KdTree.Query();
+        int[] last = new int[n];
+        java.util.Arrays.fill(last, -1);
         return a -> {
             double c = Math.cos(a), s = Math.sin(a), e = 0;
             for (int i = 0; i < n; i++) {
@@ -133,7 +140,8 @@ final class JointRotation {
                     continue;
                 }
                 double x = c * rx[i] - s * ry[i] + j2x, y = s * rx[i] + c * ry[i] + j2y;
-                int j = dstIndex.nearest(x, y);
+                int j = tree.nearestFrom(x, y, last[i], query);
+                last[i] = j;
                 double dx = dst.x(j) - x, dy = dst.y(j) - y;
                 e += w2[i] * (dx * dx + dy * dy); // thesis eq. 4.14
             }
