@@ -91,7 +91,6 @@ public final class DistanceBound {
         int span = (int) Math.ceil(reach / side) + 1;
         tileOf = new int[tilesX * tilesY];
         int stored = 1; // tile 0 is the far tile
-
         int n = points.size();
         int[] gx = new int[n], gy = new int[n];
         for (int i = 0; i < n; i++) {

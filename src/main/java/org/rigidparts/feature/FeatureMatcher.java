@@ -19,8 +19,7 @@ public final class FeatureMatcher {
     public static Correspondences reciprocal(double[] f1, int[] cand1, double[] f2, int[] cand2, int bins,
             HistogramDistance distance) {
         HistogramRows rows = new HistogramRows(f2, cand2, bins, distance);
-        return reciprocal(cand1.length, cand2.length, (a, out) -> rows.row(f1, cand1[a] * bins, out),
-                cand1, cand2);
+        return reciprocal((a, out) -> rows.row(f1, cand1[a] * bins, out), cand1, cand2);
     }
 
     /** The distance between pose-1 point a and pose-2 point b. */
@@ -30,7 +29,7 @@ public final class FeatureMatcher {
 
     /** As above, with the distances from {@code distance}, e.g. a {@link DistanceTable}. */
     static Correspondences reciprocal(int[] cand1, int[] cand2, PairDistance distance) {
-        return reciprocal(cand1.length, cand2.length, (a, out) -> {
+        return reciprocal((a, out) -> {
             int pa = cand1[a];
             for (int b = 0; b < out.length; b++) {
                 out[b] = distance.between(pa, cand2[b]);
@@ -43,7 +42,8 @@ public final class FeatureMatcher {
         void fill(int a, double[] out);
     }
 
-    private static Correspondences reciprocal(int n1, int n2, Row rows, int[] cand1, int[] cand2) {
+    private static Correspondences reciprocal(Row rows, int[] cand1, int[] cand2) {
+        int n1 = cand1.length, n2 = cand2.length;
         int[] best12 = new int[n1];
         double[] best12d = new double[n1];
         int[] best21 = new int[n2];

@@ -73,14 +73,9 @@ final class HistogramRows {
 
     private static final double[] ZERO = {0.0};
 
-    /** Histograms in a row. */
-    int size() {
-        return count;
-    }
-
     /**
      * out[m] = the distance from histogram h (bins from {@code off}) to
-     * member m, for every member; {@code out} holds at least {@link #size()}.
+     * member m, for every member; {@code out} holds at least as many.
      */
     void row(double[] h, int off, double[] out) {
         java.util.Arrays.fill(out, 0, count, 0.0);
