@@ -167,8 +167,9 @@ final class Overlap {
      * uses before it asks again: RANSAC tests thousands of motions one
      * after another, and a fresh buffer each time is kilobytes to clear and
      * collect per motion (1 % of puppet-arms-dense's time). Each thread keeps
-     * one of at most {@link #KEPT_SCRATCH} ints; larger sets, which only
-     * the thesis's all-points settings give, get a fresh one.
+     * one of at most {@link #KEPT_SCRATCH} ints; larger sets, which only a
+     * search on all points gives ({@code --working-points all}, the thesis's
+     * settings), get a fresh one.
      */
     static int[] scratch(int n) {
         if (n > KEPT_SCRATCH) {
