@@ -166,6 +166,39 @@ public final class RegionGrowing {
     }
 
     /**
+     * The sizes of {@link #grow(Links, boolean[])}'s components, in the same
+     * order, for a caller that needs no more: it clears the mask as it
+     * visits the points instead of labelling them, so it needs no label
+     * array. The mask ends all false.
+     */
+    public static int[] componentSizes(Links links, boolean[] mask) {
+        int n = links.start.length - 1;
+        int[] queue = new int[n];
+        IntList sizes = new IntList();
+        int[] start = links.start, to = links.to;
+        for (int seed = 0; seed < n; seed++) {
+            if (!mask[seed]) {
+                continue;
+            }
+            int head = 0, tail = 0;
+            queue[tail++] = seed;
+            mask[seed] = false;
+            while (head < tail) {
+                int p = queue[head++];
+                for (int e = start[p], end = start[p + 1]; e < end; e++) {
+                    int q = to[e];
+                    if (mask[q]) {
+                        mask[q] = false;
+                        queue[tail++] = q;
+                    }
+                }
+            }
+            sizes.add(tail);
+        }
+        return sizes.toArray();
+    }
+
+    /**
      * The same components as {@link #grow(PointSet, GridIndex, double, boolean[])}
      * with a mask of {@code members} (ascending), found cell by cell: with
      * cells a little narrower than radius / sqrt 2, any two points of one cell

@@ -122,10 +122,22 @@ final class LrpRansac {
                 continue;
             }
             it++;
-            if (bestScore > 0 && quickOverlap(src, dst, t) < 0.5 * bestScore) {
-                continue; // cannot come close to the best: skip the full score
+            // A hypothesis scoring below half the best can neither win nor be returned as an
+            // alternative, which needs half the final best; offered, it would only move leaders
+            // below that half. Its overlapping points bound its score from above.
+            double half = 0.5 * bestScore;
+            boolean[] overlapping = null;
+            if (bestScore > 0) {
+                // on few points the estimate looks at every one: it is then the count made below
+                if (quickStride(src.size()) > 1 && quickOverlap(src, dst, t) < half) {
+                    continue;
+                }
+                overlapping = Overlap.within(src.points, t, dst, tau);
+                if (count(overlapping) < half) {
+                    continue;
+                }
             }
-            int score = score(src, dst, t);
+            int score = overlapping == null ? score(src, dst, t) : score(src, overlapping);
             leaders.offer(score, t);
             if (score > bestScore) {
                 bestScore = score;
@@ -290,7 +302,21 @@ final class LrpRansac {
      * {@link Overlap#meaningful}); with no such floor, the thesis's largest cluster.
      */
     private int score(Subset src, Subset dst, RigidTransform t) {
-        return overlapSource(src, dst, t).length;
+        return score(src, Overlap.within(src.points, t, dst, tau));
+    }
+
+    /** {@link #score(Subset, Subset, RigidTransform)} from the hypothesis's {@link Overlap#within} mask, which it clears. */
+    private int score(Subset src, boolean[] overlapping) {
+        return min1 == Integer.MAX_VALUE ? Overlap.sourceClusterSize(src, growRadius, overlapping)
+                : Overlap.meaningfulSourceSize(src, growRadius, overlapping, min1);
+    }
+
+    private static int count(boolean[] mask) {
+        int c = 0;
+        for (boolean b : mask) {
+            c += b ? 1 : 0;
+        }
+        return c;
     }
 
     private int[] overlapSource(Subset src, Subset dst, RigidTransform t) {
@@ -303,6 +329,11 @@ final class LrpRansac {
                 : Overlap.meaningful(src, dst, t, tau, growRadius, min1, min2);
     }
 
+    /** Every how many points {@link #quickOverlap} looks at. */
+    private static int quickStride(int n) {
+        return Math.max(1, n / 200);
+    }
+
     /**
      * An estimate of how many pose-1 points a hypothesis overlaps, from every
      * k-th point (at most about 200 looked at). The full score counts only
@@ -311,7 +342,7 @@ final class LrpRansac {
      */
     private double quickOverlap(Subset src, Subset dst, RigidTransform t) {
         int n = src.size();
-        int stride = Math.max(1, n / 200);
+        int stride = quickStride(n);
         int hits = 0;
         org.rigidparts.core.DistanceBound bound = dst.boundIfMade(tau);
         if (bound == null) {

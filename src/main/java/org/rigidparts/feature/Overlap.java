@@ -43,6 +43,34 @@ final class Overlap {
         return union(s, growRadius, within(s.points, t, d, tau), min1);
     }
 
+    /**
+     * {@code meaningfulSource(...).length}, the RANSAC score, from the mask
+     * of {@link #within} and the clusters' sizes alone: the points of every
+     * cluster at the floor. It clears the mask.
+     */
+    static int meaningfulSourceSize(Subset s, double growRadius, boolean[] mask, int min1) {
+        int[] sizes = s.componentSizes(growRadius, mask);
+        int largest = 0;
+        for (int z : sizes) {
+            largest = Math.max(largest, z);
+        }
+        double floor = Math.max(min1, JOIN_SHARE * largest);
+        int sum = 0;
+        for (int z : sizes) {
+            sum += z >= floor ? z : 0;
+        }
+        return sum;
+    }
+
+    /** {@code sourceCluster(...).length} from the mask of {@link #within}, which it clears. */
+    static int sourceClusterSize(Subset s, double growRadius, boolean[] mask) {
+        int largest = 0;
+        for (int z : s.componentSizes(growRadius, mask)) {
+            largest = Math.max(largest, z);
+        }
+        return largest;
+    }
+
     /** The thesis's rule (4.2.5): the largest overlapping cluster in each pose. */
     static Overlap of(Subset s, Subset d, RigidTransform t, double tau, double growRadius) {
         int[] c1 = sourceCluster(s, d, t, tau, growRadius);
@@ -135,7 +163,7 @@ final class Overlap {
      * Where a search made distance bounds for its targets (see
      * Subset#bound), they answer most points without a query.
      */
-    private static boolean[] within(PointSet src, RigidTransform t, Subset d, double tau) {
+    static boolean[] within(PointSet src, RigidTransform t, Subset d, double tau) {
         int n = src.size();
         boolean[] mask = new boolean[n];
         org.rigidparts.core.DistanceBound bound = d.boundIfMade(tau);

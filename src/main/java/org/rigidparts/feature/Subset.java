@@ -53,6 +53,23 @@ final class Subset {
                 : RegionGrowing.grow(points, index, radius, mask);
     }
 
+    /**
+     * The sizes of {@link #grow}'s components, in its order; by the links
+     * when {@link #links} made them, which clears the mask.
+     */
+    int[] componentSizes(double radius, boolean[] mask) {
+        RegionGrowing.Links l = links;
+        if (l != null && l.radius() == radius) {
+            return RegionGrowing.componentSizes(l, mask);
+        }
+        RegionGrowing.Components c = RegionGrowing.grow(points, index, radius, mask);
+        int[] sizes = new int[c.count()];
+        for (int k = 0; k < sizes.length; k++) {
+            sizes[k] = c.size(k);
+        }
+        return sizes;
+    }
+
     /** Cells of the distance bounds per unit of their cap: finer cells bound more tightly and cost more to fill. */
     static final double BOUND_CELLS_PER_CAP = 4;
 

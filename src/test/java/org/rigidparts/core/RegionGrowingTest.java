@@ -2,6 +2,7 @@ package org.rigidparts.core;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 
 import org.junit.jupiter.api.Test;
@@ -98,6 +99,15 @@ class RegionGrowingTest {
             RegionGrowing.Links links = RegionGrowing.Links.of(p, index, radius);
             assertSameComponents(want, RegionGrowing.grow(links, mask), n);
             assertSameComponents(RegionGrowing.grow(p, index, radius, null), RegionGrowing.grow(links, null), n);
+            boolean[] consumed = mask.clone();
+            int[] sizes = RegionGrowing.componentSizes(links, consumed);
+            assertEquals(want.count(), sizes.length);
+            for (int c = 0; c < sizes.length; c++) {
+                assertEquals(want.size(c), sizes[c]);
+            }
+            for (boolean b : consumed) {
+                assertFalse(b);
+            }
         }
     }
 
