@@ -74,6 +74,17 @@ public final class GlobalRefinement {
     private final java.util.concurrent.ConcurrentHashMap<MemoKey, CurveDistance> partCurves;
     private final java.util.concurrent.atomic.AtomicLong partCurvePoints;
     static final int CURVE_POINTS_KEPT = 32;
+    /**
+     * The cost columns made so far (see {@link #column}), by pose, motion,
+     * curve and labelling, shared with the copies at other hidden charges:
+     * the searches refine many starts that share parts, and a part whose
+     * labels and start are the same again ends at the same motion, so about
+     * a fifth of all columns are ones made before. Emptied once it holds
+     * {@link #COLUMN_VALUES_KEPT} numbers (16 MB).
+     */
+    private final java.util.concurrent.ConcurrentHashMap<ColumnKey, double[]> columns;
+    private final java.util.concurrent.atomic.AtomicLong columnValues;
+    static final int COLUMN_VALUES_KEPT = 1 << 21;
     private final PointSet[] poses;
     private final CurveDistance[] curves;
     private final Silhouette[] silhouettes;
@@ -147,6 +158,8 @@ public final class GlobalRefinement {
         this.chargedLabels = false;
         this.made = new java.util.concurrent.ConcurrentHashMap<>();
         this.partCurves = new java.util.concurrent.ConcurrentHashMap<>();
+        this.columns = new java.util.concurrent.ConcurrentHashMap<>();
+        this.columnValues = new java.util.concurrent.atomic.AtomicLong();
         this.partCurvePoints = new java.util.concurrent.atomic.AtomicLong();
     }
 
@@ -156,6 +169,8 @@ public final class GlobalRefinement {
         this.made = g.made;
         this.partCurves = g.partCurves;
         this.partCurvePoints = g.partCurvePoints;
+        this.columns = g.columns;
+        this.columnValues = g.columnValues;
         this.poses = g.poses;
         this.curves = g.curves;
         this.silhouettes = g.silhouettes;
@@ -520,13 +535,81 @@ public final class GlobalRefinement {
         }
     }
 
+    /**
+     * What a cost column depends on besides the fixed poses, tau and
+     * silhouettes: the pose, the motion (to the bit), the curve measured
+     * against (the very object: the curves of parts come from a memo) and
+     * whether hidden points are marked.
+     */
+    private static final class ColumnKey {
+        private final int pose;
+        private final long angle;
+        private final long tx;
+        private final long ty;
+        private final CurveDistance target;
+        private final boolean charged;
+        private final int hash;
+
+        ColumnKey(int pose, RigidTransform m, CurveDistance target, boolean charged) {
+            this.pose = pose;
+            this.angle = Double.doubleToLongBits(m.angle());
+            this.tx = Double.doubleToLongBits(m.tx());
+            this.ty = Double.doubleToLongBits(m.ty());
+            this.target = target;
+            this.charged = charged;
+            this.hash = java.util.Arrays.hashCode(new long[] {pose, angle, tx, ty,
+                System.identityHashCode(target), charged ? 1 : 0});
+        }
+
+        @Override
+        public int hashCode() {
+            return hash;
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            if (!(o instanceof ColumnKey)) {
+                return false;
+            }
+            ColumnKey k = (ColumnKey) o;
+            return pose == k.pose && angle == k.angle && tx == k.tx && ty == k.ty && target == k.target
+                    && charged == k.charged;
+        }
+    }
+
     /** Fills column k of a cost matrix of {@link #costs}; each entry depends on part k alone. */
     private void column(int pose, RigidTransform[] t, int k, int[] otherLabels, double[] c, LastNearest near) {
         PointSet p = poses[pose];
         int stride = t.length, n = p.size();
         CurveDistance target = otherLabels == null ? curves[1 - pose] : curveOf(1 - pose, otherLabels, k);
         RigidTransform m = pose == 0 ? t[k] : t[k].inverse();
-        int[] guess = target == null ? null : near.of(pose, k, target, otherLabels == null, n);
+        ColumnKey key = target == null ? null : new ColumnKey(pose, m, target, chargedLabels);
+        double[] made = key == null ? null : columns.get(key);
+        if (made != null) {
+            for (int i = 0; i < n; i++) {
+                c[i * stride + k] = made[i];
+            }
+            return;
+        }
+        fillColumn(p, m, target, target == null ? null : near.of(pose, k, target, otherLabels == null, n), pose,
+                c, stride, k);
+        if (key != null) {
+            double[] kept = new double[n];
+            for (int i = 0; i < n; i++) {
+                kept[i] = c[i * stride + k];
+            }
+            if (columnValues.addAndGet(n) > COLUMN_VALUES_KEPT) {
+                columns.clear();
+                columnValues.set(n);
+            }
+            columns.putIfAbsent(key, kept);
+        }
+    }
+
+    /** The entries of one cost column, written to c[i * stride + k]. */
+    private void fillColumn(PointSet p, RigidTransform m, CurveDistance target, int[] guess, int pose, double[] c,
+            int stride, int k) {
+        int n = p.size();
         for (int i = 0; i < n; i++) {
             double v = 1;
             if (target != null) {

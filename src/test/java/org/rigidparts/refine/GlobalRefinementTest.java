@@ -267,6 +267,31 @@ class GlobalRefinementTest {
         assertTrue(java.util.Arrays.equals(fresh.labels1, changed.labels1));
     }
 
+    @Test
+    void columnsKeptFromEarlierStartsChangeNoResult() {
+        int[][] truth = new int[2][];
+        PointSet[] p = bars(30, truth);
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(30), JOINT_X, 0);
+        GlobalRefinement used = refinement(p);
+        for (int cut : new int[] {60, 80, 100, 120}) {
+            int[] l1 = new int[p[0].size()];
+            for (int i = 0; i < l1.length; i++) {
+                l1[i] = p[0].x(i) < cut ? 1 : 2;
+            }
+            // the same start motions every time: the refits of alike parts meet columns made before
+            RigidTransform[] motions = {null, RigidTransform.IDENTITY, turn};
+            GlobalRefinement.Result kept = used.refine(l1, truth[1].clone(), motions);
+            GlobalRefinement.Result fresh = refinement(p).refine(l1, truth[1].clone(), motions);
+            assertEquals(fresh.energy, kept.energy, 0);
+            assertTrue(java.util.Arrays.equals(fresh.labels1, kept.labels1));
+            assertTrue(java.util.Arrays.equals(fresh.labels2, kept.labels2));
+            for (int k = 1; k < fresh.motions.length; k++) {
+                assertEquals(fresh.motions[k].angle(), kept.motions[k].angle(), 0);
+                assertEquals(fresh.motions[k].tx(), kept.motions[k].tx(), 0);
+            }
+        }
+    }
+
     /** Adds the outline of the axis-aligned box [x0, x1] x [y0, y1], every px, leaving out its top or bottom edge. */
     private static int box(double[] x, double[] y, int[] label, int n, int part, double x0, double x1, double y0,
             double y1, boolean top, boolean bottom) {
