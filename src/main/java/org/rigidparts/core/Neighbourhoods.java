@@ -44,7 +44,7 @@ public final class Neighbourhoods {
             int[] f = found.toArray();
             double[] d = new double[f.length];
             for (int m = 0; m < f.length; m++) {
-                d[m] = Math.hypot(p.x(f[m]) - p.x(i), p.y(f[m]) - p.y(i));
+                d[m] = Lengths.of(p.x(f[m]) - p.x(i), p.y(f[m]) - p.y(i));
             }
             int[] slots = sortedSlots(d, f);
             int take = Math.min(k, f.length);

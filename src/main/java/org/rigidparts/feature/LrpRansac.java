@@ -430,8 +430,8 @@ final class LrpRansac {
 
     private RigidTransform sample(PointSet s, PointSet d, Correspondences cs, int a, int b) {
         int sa = cs.source(a), sb = cs.source(b), ta = cs.target(a), tb = cs.target(b);
-        double ds = Math.hypot(s.x(sa) - s.x(sb), s.y(sa) - s.y(sb));
-        double dd = Math.hypot(d.x(ta) - d.x(tb), d.y(ta) - d.y(tb));
+        double ds = org.rigidparts.core.Lengths.of(s.x(sa) - s.x(sb), s.y(sa) - s.y(sb));
+        double dd = org.rigidparts.core.Lengths.of(d.x(ta) - d.x(tb), d.y(ta) - d.y(tb));
         if (ds < minBaseline || dd < minBaseline || Math.abs(ds - dd) > 2 * inlierDistance) {
             return null;
         }
