@@ -1,31 +1,19 @@
 package org.rigidparts.bench;
 
-import java.util.concurrent.TimeUnit;
 import org.openjdk.jmh.annotations.Benchmark;
-import org.openjdk.jmh.annotations.BenchmarkMode;
-import org.openjdk.jmh.annotations.Fork;
-import org.openjdk.jmh.annotations.Measurement;
-import org.openjdk.jmh.annotations.Mode;
-import org.openjdk.jmh.annotations.OutputTimeUnit;
 import org.openjdk.jmh.annotations.Param;
 import org.openjdk.jmh.annotations.Scope;
 import org.openjdk.jmh.annotations.Setup;
 import org.openjdk.jmh.annotations.State;
-import org.openjdk.jmh.annotations.Warmup;
 import org.rigidparts.Method;
 import org.rigidparts.RigidParts;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
 
-/** Whole pipelines, one pose pair per call, warm JVM, one thread. */
+/** Whole pipelines, one pose pair per call, warm JVM, one thread (timed as PairTiming says). */
 @State(Scope.Benchmark)
-@BenchmarkMode(Mode.SampleTime)
-@OutputTimeUnit(TimeUnit.MILLISECONDS)
-@Warmup(iterations = 3, time = 2)
-@Measurement(iterations = 5, time = 2)
-@Fork(value = 1, jvmArgs = {"-Xmx2g"})
-public class PipelineBenchmark {
+public class PipelineBenchmark extends PairTiming {
     @Param({"ab3", "puppet", "1000", "10000", "100000", "200000"})
     public String workload;
 

@@ -260,9 +260,10 @@ public final class ScalingRun {
             for (String line : lines.subList(1, lines.size())) {
                 String[] r = parse(line);
                 String bench = r[name];
-                if (bench.contains("PipelineBenchmark.segment")) {
+                boolean thesis = bench.contains("ThesisBenchmark.segment");
+                if (bench.contains("PipelineBenchmark.segment") || thesis) {
                     String[] cell = pipelines.computeIfAbsent(r[workload], k -> new java.util.LinkedHashMap<>())
-                            .computeIfAbsent(r[method], k -> new String[3]);
+                            .computeIfAbsent(thesis ? "thesis" : r[method], k -> new String[3]);
                     if (bench.endsWith(":p0.50")) {
                         cell[2] = number(r[score]);
                     } else if (!bench.contains(":")) {
@@ -281,16 +282,19 @@ public final class ScalingRun {
             StringBuilder b = new StringBuilder();
             b.append("Measured by JMH (").append(machine()).append("; one thread, warm JVM; ")
                     .append("ms per pose pair, mean ± 99.9 % interval, and the median).\n\n");
-            b.append("| workload | feature: mean | feature: median | linear: mean | linear: median |\n");
-            b.append("|---|---:|---:|---:|---:|\n");
+            b.append("| workload | feature: mean | feature: median | linear: mean | linear: median ")
+                    .append("| thesis's settings: mean | thesis's settings: median |\n");
+            b.append("|---|---:|---:|---:|---:|---:|---:|\n");
             for (java.util.Map.Entry<String, java.util.Map<String, String[]>> e : pipelines.entrySet()) {
                 b.append("| ").append(workloadName(e.getKey())).append(" |");
-                for (String m : new String[] {"feature", "linear"}) {
+                for (String m : new String[] {"feature", "linear", "thesis"}) {
                     String[] c = e.getValue().get(m);
                     b.append(c == null ? " | |" : " " + c[0] + " ± " + c[1] + " | " + c[2] + " |");
                 }
                 b.append('\n');
             }
+            b.append("\nThe thesis's settings are the feature method with `--thesis true` (`ThesisBenchmark`: the ")
+                    .append("thesis's choices, every point, no refinement), on the two real pairs only.\n");
             b.append("\nStages of the feature pipeline (`StageBenchmark`, ms per call, mean ± 99.9 %) on ")
                     .append("generated puppet pairs of this many hull pixels per pose. Cleaning, thinning and ")
                     .append("region growing see every point; the other stages run on the working set, as ")
