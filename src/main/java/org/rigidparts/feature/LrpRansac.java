@@ -129,11 +129,11 @@ final class LrpRansac {
             boolean[] overlapping = null;
             if (bestScore > 0) {
                 // on few points the estimate looks at every one: it is then the count made below
-                if (quickStride(src.size()) > 1 && quickOverlap(src, dst, t) < half) {
+                if (quickStride(src.size()) > 1 && quickOverlapBelow(src, dst, t, half)) {
                     continue;
                 }
-                overlapping = Overlap.within(src.points, t, dst, tau);
-                if (count(overlapping) < half) {
+                overlapping = Overlap.within(src.points, t, dst, tau, half);
+                if (overlapping == null) { // fewer than half the best overlap
                     continue;
                 }
             }
@@ -311,14 +311,6 @@ final class LrpRansac {
                 : Overlap.meaningfulSourceSize(src, growRadius, overlapping, min1);
     }
 
-    private static int count(boolean[] mask) {
-        int c = 0;
-        for (boolean b : mask) {
-            c += b ? 1 : 0;
-        }
-        return c;
-    }
-
     private int[] overlapSource(Subset src, Subset dst, RigidTransform t) {
         return min1 == Integer.MAX_VALUE ? Overlap.sourceCluster(src, dst, t, tau, growRadius)
                 : Overlap.meaningfulSource(src, dst, t, tau, growRadius, min1);
@@ -329,45 +321,62 @@ final class LrpRansac {
                 : Overlap.meaningful(src, dst, t, tau, growRadius, min1, min2);
     }
 
-    /** Every how many points {@link #quickOverlap} looks at. */
+    /** Every how many points {@link #quickOverlapBelow} looks at. */
     private static int quickStride(int n) {
         return Math.max(1, n / 200);
     }
 
     /**
-     * An estimate of how many pose-1 points a hypothesis overlaps, from every
-     * k-th point (at most about 200 looked at). The full score counts only
-     * overlapping points, so a hypothesis whose estimate is far below the best
-     * score can be dropped without scoring it.
+     * Whether an estimate of how many pose-1 points a hypothesis overlaps,
+     * from every k-th point (at most about 200 looked at), falls below
+     * {@code half}. The full score counts only overlapping points, so a
+     * hypothesis whose estimate is far below the best score can be dropped
+     * without scoring it. The looking stops once even the points not yet
+     * looked at could not lift the estimate to {@code half}.
      */
-    private double quickOverlap(Subset src, Subset dst, RigidTransform t) {
+    private boolean quickOverlapBelow(Subset src, Subset dst, RigidTransform t, double half) {
         int n = src.size();
         int stride = quickStride(n);
+        int samples = (n + stride - 1) / stride;
         int hits = 0;
         org.rigidparts.core.DistanceBound bound = dst.boundIfMade(tau);
         if (bound == null) {
-            for (int i = 0; i < n; i += stride) {
+            for (int i = 0, left = samples - 1; i < n; i += stride, left--) {
                 double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
                 hits += dst.index.anyWithin(x, y, tau) ? 1 : 0;
+                if (estimate(hits + left, n, samples) < half) {
+                    return true;
+                }
             }
-        } else {
-            // as in Overlap#within: the sure answers first without a branch, then the open ones
-            int[] open = Overlap.scratch((n + stride - 1) / stride);
-            int opened = 0;
-            for (int i = 0; i < n; i += stride) {
-                int sure = bound.within(t.applyX(src.points.x(i), src.points.y(i)),
-                        t.applyY(src.points.x(i), src.points.y(i)));
-                hits += sure == 1 ? 1 : 0;
-                open[opened] = i;
-                opened += sure < 0 ? 1 : 0;
-            }
-            for (int k = 0; k < opened; k++) {
-                int i = open[k];
-                double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
-                hits += dst.index.anyWithin(x, y, tau) ? 1 : 0;
+            return false;
+        }
+        // as in Overlap#within: the sure answers first without a branch, then the open ones
+        int[] open = Overlap.scratch(samples);
+        int opened = 0;
+        for (int i = 0; i < n; i += stride) {
+            int sure = bound.within(t.applyX(src.points.x(i), src.points.y(i)),
+                    t.applyY(src.points.x(i), src.points.y(i)));
+            hits += sure == 1 ? 1 : 0;
+            open[opened] = i;
+            opened += sure < 0 ? 1 : 0;
+        }
+        if (estimate(hits + opened, n, samples) < half) {
+            return true;
+        }
+        for (int k = 0; k < opened; k++) {
+            int i = open[k];
+            double x = t.applyX(src.points.x(i), src.points.y(i)), y = t.applyY(src.points.x(i), src.points.y(i));
+            hits += dst.index.anyWithin(x, y, tau) ? 1 : 0;
+            if (estimate(hits + opened - 1 - k, n, samples) < half) {
+                return true;
             }
         }
-        return hits * (double) n / ((n + stride - 1) / stride);
+        return false;
+    }
+
+    /** The overlap of n points estimated from {@code hits} of {@code samples} looked at; it grows with hits. */
+    private static double estimate(int hits, int n, int samples) {
+        return hits * (double) n / samples;
     }
 
     /**

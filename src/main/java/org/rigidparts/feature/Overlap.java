@@ -164,12 +164,28 @@ final class Overlap {
      * Subset#bound), they answer most points without a query.
      */
     static boolean[] within(PointSet src, RigidTransform t, Subset d, double tau) {
+        return within(src, t, d, tau, 0);
+    }
+
+    /**
+     * As {@link #within(PointSet, RigidTransform, Subset, double)}, or null
+     * as soon as fewer than {@code needed} points can still be within: RANSAC
+     * drops a hypothesis below half the best score unscored, and most of
+     * them are clear after the sure answers (on ArticulatedBody3, 309 of the
+     * 346 dropped), with the open points' queries left unasked.
+     */
+    static boolean[] within(PointSet src, RigidTransform t, Subset d, double tau, double needed) {
         int n = src.size();
         boolean[] mask = new boolean[n];
         org.rigidparts.core.DistanceBound bound = d.boundIfMade(tau);
         if (bound == null) {
+            int hits = 0;
             for (int i = 0; i < n; i++) {
                 mask[i] = d.index.anyWithin(t.applyX(src.x(i), src.y(i)), t.applyY(src.x(i), src.y(i)), tau);
+                hits += mask[i] ? 1 : 0;
+                if (hits + (n - 1 - i) < needed) {
+                    return null;
+                }
             }
             return mask;
         }
@@ -177,15 +193,24 @@ final class Overlap {
         // a branch per point on a mix of sure and open answers would be mispredicted often
         int[] open = scratch(n);
         int opened = 0;
+        int hits = 0;
         for (int i = 0; i < n; i++) {
             int sure = bound.within(t.applyX(src.x(i), src.y(i)), t.applyY(src.x(i), src.y(i)));
             mask[i] = sure == 1;
+            hits += sure == 1 ? 1 : 0;
             open[opened] = i;
             opened += sure < 0 ? 1 : 0;
+        }
+        if (hits + opened < needed) {
+            return null;
         }
         for (int k = 0; k < opened; k++) {
             int i = open[k];
             mask[i] = d.index.anyWithin(t.applyX(src.x(i), src.y(i)), t.applyY(src.x(i), src.y(i)), tau);
+            hits += mask[i] ? 1 : 0;
+            if (hits + (opened - 1 - k) < needed) {
+                return null;
+            }
         }
         return mask;
     }
