@@ -6,17 +6,29 @@ package org.rigidparts.feature;
  * and for each first part it starts from; with the table, each of those
  * matchings is a scan of numbers instead of a histogram comparison per pair.
  * Only for working sets small enough that the table stays a few MB.
+ *
+ * <p>Points whose histograms are the same to the bit share one row or one
+ * column: a hull of pixels has many stretches of the same local shape
+ * (on ArticulatedBody3 333 distinct histograms among 378 per pose, so 0.78
+ * of the table's entries). The same inputs give the same distance, so
+ * every entry is the number a table of all points would hold.
  */
 final class DistanceTable implements FeatureMatcher.PairDistance {
     /** Most entries kept: 2.5 million doubles are 20 MB. */
     static final long MAX_ENTRIES = 2_500_000L;
 
     private final double[] table;
-    private final int n2;
+    /** Columns of the table: the distinct pose-2 histograms. */
+    private final int columns;
+    /** Each pose-1 point's row and each pose-2 point's column. */
+    private final int[] rowOf;
+    private final int[] columnOf;
 
-    private DistanceTable(double[] table, int n2) {
+    private DistanceTable(double[] table, int columns, int[] rowOf, int[] columnOf) {
         this.table = table;
-        this.n2 = n2;
+        this.columns = columns;
+        this.rowOf = rowOf;
+        this.columnOf = columnOf;
     }
 
     /** The table, or null when it would exceed {@link #MAX_ENTRIES}. */
@@ -26,18 +38,82 @@ final class DistanceTable implements FeatureMatcher.PairDistance {
         if ((long) n1 * n2 > MAX_ENTRIES) {
             return null;
         }
-        double[] t = new double[n1 * n2];
-        HistogramRows rows = new HistogramRows(d2.histograms, org.rigidparts.core.IntList.range(n2), bins, distance);
-        double[] row = new double[n2];
-        for (int a = 0; a < n1; a++) {
-            rows.row(d1.histograms, a * bins, row);
-            System.arraycopy(row, 0, t, a * n2, n2);
+        int[] rowOf = new int[n1], columnOf = new int[n2];
+        int[] rows = distinct(d1.histograms, n1, bins, rowOf);
+        int[] cols = distinct(d2.histograms, n2, bins, columnOf);
+        double[] t = new double[rows.length * cols.length];
+        HistogramRows byColumn = new HistogramRows(d2.histograms, cols, bins, distance);
+        double[] row = new double[cols.length];
+        for (int a = 0; a < rows.length; a++) {
+            byColumn.row(d1.histograms, rows[a] * bins, row);
+            System.arraycopy(row, 0, t, a * cols.length, cols.length);
         }
-        return new DistanceTable(t, n2);
+        return new DistanceTable(t, cols.length, rowOf, columnOf);
+    }
+
+    /**
+     * The first histogram of each group that is the same to the bit, in
+     * index order; {@code groupOf[i]} gets histogram i's group.
+     */
+    static int[] distinct(double[] histograms, int n, int bins, int[] groupOf) {
+        java.util.HashMap<Histogram, Integer> seen = new java.util.HashMap<>(2 * n);
+        org.rigidparts.core.IntList first = new org.rigidparts.core.IntList(n);
+        for (int i = 0; i < n; i++) {
+            Integer g = seen.putIfAbsent(new Histogram(histograms, i * bins, bins), first.size());
+            if (g == null) {
+                groupOf[i] = first.size();
+                first.add(i);
+            } else {
+                groupOf[i] = g;
+            }
+        }
+        return first.toArray();
+    }
+
+    /** One histogram in a shared array, equal to another with the same bits in every bin. */
+    private static final class Histogram {
+        private final double[] values;
+        private final int off;
+        private final int bins;
+        private final int hash;
+
+        Histogram(double[] values, int off, int bins) {
+            this.values = values;
+            this.off = off;
+            this.bins = bins;
+            int h = 1;
+            for (int k = 0; k < bins; k++) {
+                long b = Double.doubleToRawLongBits(values[off + k]);
+                h = 31 * h + (int) (b ^ (b >>> 32));
+            }
+            hash = h;
+        }
+
+        @Override
+        public int hashCode() {
+            return hash;
+        }
+
+        @Override
+        public boolean equals(Object o) {
+            if (!(o instanceof Histogram)) {
+                return false;
+            }
+            Histogram h = (Histogram) o;
+            if (h.hash != hash || h.bins != bins) {
+                return false;
+            }
+            for (int k = 0; k < bins; k++) {
+                if (Double.doubleToRawLongBits(values[off + k]) != Double.doubleToRawLongBits(h.values[h.off + k])) {
+                    return false;
+                }
+            }
+            return true;
+        }
     }
 
     @Override
     public double between(int a, int b) {
-        return table[a * n2 + b];
+        return table[rowOf[a] * columns + columnOf[b]];
     }
 }

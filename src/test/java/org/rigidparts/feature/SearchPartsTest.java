@@ -55,6 +55,39 @@ class SearchPartsTest {
         }
     }
 
+    @Test
+    void histogramsRepeatedToTheBitShareAnEntryThatIsEachPairsDistance() {
+        Random r = new Random(8);
+        int bins = 25, n1 = 90, n2 = 70;
+        double[] f1 = new double[n1 * bins], f2 = new double[n2 * bins];
+        for (double[] f : new double[][] {f1, f2}) {
+            int n = f.length / bins;
+            for (int i = 0; i < n; i++) {
+                if (i >= 10 && r.nextInt(3) == 0) {
+                    // a copy of an earlier histogram, as straight stretches of a hull give
+                    System.arraycopy(f, r.nextInt(i) * bins, f, i * bins, bins);
+                } else {
+                    for (int k = 0; k < bins; k++) {
+                        f[i * bins + k] = r.nextInt(3) == 0 ? 0 : r.nextInt(4) * 12.5;
+                    }
+                }
+            }
+        }
+        f1[5 * bins + 3] = -0.0; // equal to 0 but not the same bits: kept apart
+        int[] groups = new int[n1];
+        int distinct = DistanceTable.distinct(f1, n1, bins, groups).length;
+        assertTrue(distinct < n1 - 15, distinct + " distinct of " + n1);
+        for (HistogramDistance d : HistogramDistance.values()) {
+            DistanceTable table = DistanceTable.of(new Descriptors(null, f1, bins), new Descriptors(null, f2, bins), d);
+            for (int a = 0; a < n1; a++) {
+                for (int b = 0; b < n2; b++) {
+                    assertEquals(d.between(f1, a * bins, f2, b * bins, bins), table.between(a, b), 0.0,
+                            d + " " + a + "," + b);
+                }
+            }
+        }
+    }
+
     /** Two blobs side by side in pose 1; in pose 2 each moved by its own motion. */
     private static PointSet[] twoBlobs(RigidTransform a, RigidTransform b) {
         PointSet left = Shapes.blob(400), right = Shapes.blob(400).transformed(new RigidTransform(0.7, 700, 0));
