@@ -57,7 +57,7 @@ final class JointRotation {
      */
     Result run(PointSet src, double j1x, double j1y, PointSet dst, GridIndex dstIndex, double j2x, double j2y) {
         Path path = new Path();
-        Scorer f = scorer(src, j1x, j1y, j1x, j1y, dst, dstIndex, j2x, j2y, path);
+        Scorer f = remembered(scorer(src, j1x, j1y, j1x, j1y, dst, dstIndex, j2x, j2y, path));
         double best = greedy ? greedy(src, dst, f) : fullCircle(f, path);
         return result(best, f.score(best), j1x, j1y, j2x, j2y, path);
     }
@@ -95,7 +95,7 @@ final class JointRotation {
         }
         double qx = parent.applyX(cx, cy), qy = parent.applyY(cx, cy);
         Path path = new Path();
-        Scorer f = scorer(src, cx, cy, g1x, g1y, dst, dstIndex, qx, qy, path);
+        Scorer f = remembered(scorer(src, cx, cy, g1x, g1y, dst, dstIndex, qx, qy, path));
         double best = fullCircle(f, path);
         return result(best, f.score(best), cx, cy, qx, qy, path);
     }
@@ -220,6 +220,35 @@ final class JointRotation {
 
     private interface Scorer {
         double score(double angle);
+    }
+
+    /** Angles a {@link #remembered} scorer keeps the errors of. */
+    static final int REMEMBERED = 4;
+
+    /**
+     * The scorer with the errors of the last few angles kept: the thesis's
+     * walk scores its start twice, its first step twice and its end once
+     * more for the result (39 of the 290 scorings with the thesis's
+     * settings on ArticulatedBody3), and an angle's error is the same
+     * number each time it is scored. Each angle goes into the path once.
+     */
+    private static Scorer remembered(Scorer f) {
+        long[] angles = new long[REMEMBERED];
+        double[] errors = new double[REMEMBERED];
+        int[] kept = {0};
+        return a -> {
+            long bits = Double.doubleToRawLongBits(a);
+            for (int k = 0; k < Math.min(kept[0], REMEMBERED); k++) {
+                if (angles[k] == bits) {
+                    return errors[k];
+                }
+            }
+            double e = f.score(a);
+            int slot = kept[0]++ % REMEMBERED;
+            angles[slot] = bits;
+            errors[slot] = e;
+            return e;
+        };
     }
 
     /** Angles and errors in the order they were scored. */
