@@ -27,7 +27,7 @@ public final class DistanceBound {
     /** Shrinks the level's bound a little, so that rounding in the product cannot lift it above the truth. */
     private static final double SAFETY = 1 - 1e-9;
     /** Distances are gathered as floats, read back this much smaller or larger to stay on the safe side. */
-    private static final double FLOAT_SAFETY = 1 - 1e-6;
+    static final double FLOAT_SAFETY = 1 - 1e-6;
     /** Relative margin around the cap inside which a cell gives no sure answer to {@link #within}. */
     private static final double MARGIN = 1e-6;
     private static final int TILE_SHIFT = 3;
@@ -107,8 +107,14 @@ public final class DistanceBound {
             }
         }
         // the nearest squared distance from each stored cell's centre, up to the reach
-        float[] centre2 = new float[stored * TILE_CELLS];
-        java.util.Arrays.fill(centre2, (float) reach2);
+        int cells = stored * TILE_CELLS;
+        float[] centre2 = scratch(cells);
+        java.util.Arrays.fill(centre2, 0, cells, (float) reach2);
+        // the cell centres' coordinates, the same numbers as computed cell by cell
+        double[] centreX = new double[nx];
+        for (int x = 0; x < nx; x++) {
+            centreX[x] = originX + (x + 0.5) * side;
+        }
         for (int i = 0; i < n; i++) {
             double px = points.x(i), py = points.y(i);
             for (int y = Math.max(0, gy[i] - span); y <= Math.min(ny - 1, gy[i] + span); y++) {
@@ -121,7 +127,7 @@ public final class DistanceBound {
                 int xa = Math.max(Math.max(0, gx[i] - span), (int) Math.floor(centre - half) - 1);
                 int xb = Math.min(Math.min(nx - 1, gx[i] + span), (int) Math.ceil(centre + half) + 1);
                 for (int x = xa; x <= xb; x++) {
-                    double dx = originX + (x + 0.5) * side - px;
+                    double dx = centreX[x] - px;
                     double d2 = dx * dx + dy * dy;
                     int c = slot(x, y);
                     if (d2 < centre2[c]) {
@@ -130,8 +136,8 @@ public final class DistanceBound {
                 }
             }
         }
-        level = new byte[stored * TILE_CELLS];
-        within = new byte[stored * TILE_CELLS];
+        level = new byte[cells];
+        within = new byte[cells];
         java.util.Arrays.fill(level, (byte) LEVELS);
         // the margins keep a sure answer sure under the rounding of the floats and of a query's own sum
         double inside = cap * (1 - MARGIN), outside = cap * (1 + MARGIN);
@@ -139,7 +145,8 @@ public final class DistanceBound {
         // on the squares with no second root: the margins dwarf the roundings either way
         double sureInside2 = inside > halfDiagonal ? (inside - halfDiagonal) * (inside - halfDiagonal) : -1;
         double stored2 = reach2 * FLOAT_SAFETY;
-        for (int c = 0; c < centre2.length; c++) {
+        float sureInside = largestFloatAtMost(sureInside2);
+        for (int c = 0; c < cells; c++) {
             float f = centre2[c];
             double d2 = f * FLOAT_SAFETY;
             if (d2 < stored2) {
@@ -148,10 +155,52 @@ public final class DistanceBound {
                 double share = lower * lower / cap2;
                 // the cast truncates, which is the floor of a number that is never negative
                 level[c] = (byte) (int) (LEVELS * (share < 1.0 ? share : 1.0));
-                within[c] = (byte) (f / FLOAT_SAFETY <= sureInside2 ? 1 : lower >= outside ? 0 : -1);
+                within[c] = (byte) (f <= sureInside ? 1 : lower >= outside ? 0 : -1);
             }
         }
     }
+
+    /**
+     * The largest float f whose {@code f / FLOAT_SAFETY} is at most
+     * {@code limit} (-infinity when no float from 0 up is): the quotient
+     * grows with f, so {@code f <= } this float is the same test as the
+     * quotient's, with no division per cell.
+     */
+    static float largestFloatAtMost(double limit) {
+        if (!(0 / FLOAT_SAFETY <= limit)) {
+            return Float.NEGATIVE_INFINITY;
+        }
+        float f = (float) Math.min(Float.MAX_VALUE, limit * FLOAT_SAFETY);
+        while (f < Float.MAX_VALUE && Math.nextUp(f) / FLOAT_SAFETY <= limit) {
+            f = Math.nextUp(f);
+        }
+        while (f / FLOAT_SAFETY > limit) {
+            f = Math.nextDown(f);
+        }
+        return f;
+    }
+
+    /**
+     * A buffer of at least n floats, this thread's own: a fresh one per
+     * raster was cold memory to write through. Rasters of more cells than
+     * {@link #KEPT_SCRATCH} get a fresh one.
+     */
+    private static float[] scratch(int n) {
+        if (n > KEPT_SCRATCH) {
+            return new float[n];
+        }
+        float[] b = SCRATCH.get();
+        if (b.length < n) {
+            b = new float[Math.max(n, Math.min(KEPT_SCRATCH, 2 * b.length))];
+            SCRATCH.set(b);
+        }
+        return b;
+    }
+
+    /** Floats a thread keeps for {@link #scratch}: 4 MB. */
+    static final int KEPT_SCRATCH = 1 << 20;
+
+    private static final ThreadLocal<float[]> SCRATCH = ThreadLocal.withInitial(() -> new float[0]);
 
     /** The distance at which the truncation sets in, px. */
     public double cap() {

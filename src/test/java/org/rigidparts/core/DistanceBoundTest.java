@@ -98,4 +98,16 @@ class DistanceBoundTest {
         assertTrue(b.at(5e5, 5e5) <= 1);
         assertThrows(IllegalArgumentException.class, () -> new DistanceBound(p, 0, 1));
     }
+
+    @Test
+    void theSureInsideThresholdIsTheLargestFloatPassingTheQuotientTest() {
+        Random r = new Random(21);
+        for (int t = 0; t < 2000; t++) {
+            double limit = t == 0 ? 0 : Math.pow(10, r.nextDouble() * 8 - 3) * (t % 5 == 0 ? 1 : r.nextDouble());
+            float f = DistanceBound.largestFloatAtMost(limit);
+            assertTrue(f / DistanceBound.FLOAT_SAFETY <= limit, "f passes: " + limit);
+            assertTrue(Math.nextUp(f) / DistanceBound.FLOAT_SAFETY > limit, "the next float fails: " + limit);
+        }
+        assertEquals(Float.NEGATIVE_INFINITY, DistanceBound.largestFloatAtMost(-1), 0.0);
+    }
 }
