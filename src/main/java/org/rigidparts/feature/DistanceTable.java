@@ -112,6 +112,23 @@ final class DistanceTable implements FeatureMatcher.PairDistance {
         }
     }
 
+    /** The table's columns of these pose-2 points, for {@link #row}. */
+    int[] columnsOf(int[] points2) {
+        int[] c = new int[points2.length];
+        for (int k = 0; k < c.length; k++) {
+            c[k] = columnOf[points2[k]];
+        }
+        return c;
+    }
+
+    /** out[k] = the distance from pose-1 point a to the pose-2 point of column {@code columns[k]}. */
+    void row(int a, int[] columns, double[] out) {
+        int base = rowOf[a] * this.columns;
+        for (int k = 0; k < columns.length; k++) {
+            out[k] = table[base + columns[k]];
+        }
+    }
+
     @Override
     public double between(int a, int b) {
         return table[rowOf[a] * columns + columnOf[b]];

@@ -37,6 +37,12 @@ public final class FeatureMatcher {
         }, cand1, cand2);
     }
 
+    /** As above, read from a table: each candidate's column is looked up once, not once per row. */
+    static Correspondences reciprocal(int[] cand1, int[] cand2, DistanceTable table) {
+        int[] columns = table.columnsOf(cand2);
+        return reciprocal((a, out) -> table.row(cand1[a], columns, out), cand1, cand2);
+    }
+
     /** Fills {@code out} with the distances from the a-th pose-1 candidate to every pose-2 candidate. */
     private interface Row {
         void fill(int a, double[] out);
