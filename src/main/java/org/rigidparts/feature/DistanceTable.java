@@ -56,10 +56,14 @@ final class DistanceTable implements FeatureMatcher.PairDistance {
      * index order; {@code groupOf[i]} gets histogram i's group.
      */
     static int[] distinct(double[] histograms, int n, int bins, int[] groupOf) {
-        java.util.HashMap<Histogram, Integer> seen = new java.util.HashMap<>(2 * n);
+        java.util.HashMap<org.rigidparts.core.MemoKey, Integer> seen = new java.util.HashMap<>(2 * n);
         org.rigidparts.core.IntList first = new org.rigidparts.core.IntList(n);
+        int[][] noArrays = new int[0][];
         for (int i = 0; i < n; i++) {
-            Integer g = seen.putIfAbsent(new Histogram(histograms, i * bins, bins), first.size());
+            // a key compares its numbers bit for bit
+            org.rigidparts.core.MemoKey key = new org.rigidparts.core.MemoKey(noArrays,
+                    java.util.Arrays.copyOfRange(histograms, i * bins, (i + 1) * bins));
+            Integer g = seen.putIfAbsent(key, first.size());
             if (g == null) {
                 groupOf[i] = first.size();
                 first.add(i);
@@ -68,48 +72,6 @@ final class DistanceTable implements FeatureMatcher.PairDistance {
             }
         }
         return first.toArray();
-    }
-
-    /** One histogram in a shared array, equal to another with the same bits in every bin. */
-    private static final class Histogram {
-        private final double[] values;
-        private final int off;
-        private final int bins;
-        private final int hash;
-
-        Histogram(double[] values, int off, int bins) {
-            this.values = values;
-            this.off = off;
-            this.bins = bins;
-            int h = 1;
-            for (int k = 0; k < bins; k++) {
-                long b = Double.doubleToRawLongBits(values[off + k]);
-                h = 31 * h + (int) (b ^ (b >>> 32));
-            }
-            hash = h;
-        }
-
-        @Override
-        public int hashCode() {
-            return hash;
-        }
-
-        @Override
-        public boolean equals(Object o) {
-            if (!(o instanceof Histogram)) {
-                return false;
-            }
-            Histogram h = (Histogram) o;
-            if (h.hash != hash || h.bins != bins) {
-                return false;
-            }
-            for (int k = 0; k < bins; k++) {
-                if (Double.doubleToRawLongBits(values[off + k]) != Double.doubleToRawLongBits(h.values[h.off + k])) {
-                    return false;
-                }
-            }
-            return true;
-        }
     }
 
     /** The table's columns of these pose-2 points, for {@link #row}. */
