@@ -85,6 +85,18 @@ public final class GlobalRefinement {
     private final java.util.concurrent.ConcurrentHashMap<ColumnKey, double[]> columns;
     private final java.util.concurrent.atomic.AtomicLong columnValues;
     static final int COLUMN_VALUES_KEPT = 1 << 21;
+    /**
+     * The fits of {@link #refit(int[], int[], RigidTransform)} made so far,
+     * by both poses' members and the start to the bit, shared with the
+     * copies at other hidden charges (a fit does not depend on the charge):
+     * the refinements of pruning and fusion try the same merges from the
+     * same motions again, a quarter of the fitted points on
+     * ArticulatedBody3. Emptied once its keys hold {@link #FIT_POINTS_KEPT}
+     * members (4 MB).
+     */
+    private final java.util.concurrent.ConcurrentHashMap<MemoKey, RigidTransform> fits;
+    private final java.util.concurrent.atomic.AtomicLong fitPoints;
+    static final int FIT_POINTS_KEPT = 1 << 20;
     private final PointSet[] poses;
     private final CurveDistance[] curves;
     private final Silhouette[] silhouettes;
@@ -161,6 +173,8 @@ public final class GlobalRefinement {
         this.columns = new java.util.concurrent.ConcurrentHashMap<>();
         this.columnValues = new java.util.concurrent.atomic.AtomicLong();
         this.partCurvePoints = new java.util.concurrent.atomic.AtomicLong();
+        this.fits = new java.util.concurrent.ConcurrentHashMap<>();
+        this.fitPoints = new java.util.concurrent.atomic.AtomicLong();
     }
 
     private GlobalRefinement(GlobalRefinement g, double hiddenCharge, boolean chargedLabels) {
@@ -169,6 +183,8 @@ public final class GlobalRefinement {
         this.made = g.made;
         this.partCurves = g.partCurves;
         this.partCurvePoints = g.partCurvePoints;
+        this.fits = g.fits;
+        this.fitPoints = g.fitPoints;
         this.columns = g.columns;
         this.columnValues = g.columnValues;
         this.poses = g.poses;
@@ -1011,6 +1027,21 @@ public final class GlobalRefinement {
         if (m1.length < 2 || m2.length < 2) {
             return start;
         }
+        MemoKey key = MemoKey.of(new int[][] {m1, m2}, start);
+        RigidTransform known = fits.get(key);
+        if (known == null) {
+            known = fitted(m1, m2, start);
+            if (fitPoints.addAndGet(m1.length + m2.length) > FIT_POINTS_KEPT) {
+                fits.clear();
+                fitPoints.set(m1.length + m2.length);
+            }
+            fits.putIfAbsent(key, known);
+        }
+        return known;
+    }
+
+    /** The fit of {@link #refit(int[], int[], RigidTransform)}, made anew. */
+    private RigidTransform fitted(int[] m1, int[] m2, RigidTransform start) {
         CurveDistance ca = partCurve(0, m1), cb = partCurve(1, m2);
         PointSet a = ca.points(), b = cb.points();
         int n = m1.length + m2.length;

@@ -268,7 +268,7 @@ class GlobalRefinementTest {
     }
 
     @Test
-    void columnsKeptFromEarlierStartsChangeNoResult() {
+    void columnsAndFitsKeptFromEarlierStartsChangeNoResult() {
         int[][] truth = new int[2][];
         PointSet[] p = bars(30, truth);
         RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(30), JOINT_X, 0);
@@ -278,7 +278,7 @@ class GlobalRefinementTest {
             for (int i = 0; i < l1.length; i++) {
                 l1[i] = p[0].x(i) < cut ? 1 : 2;
             }
-            // the same start motions every time: the refits of alike parts meet columns made before
+            // the same start motions every time: the refits of alike parts meet columns and fits made before
             RigidTransform[] motions = {null, RigidTransform.IDENTITY, turn};
             GlobalRefinement.Result kept = used.refine(l1, truth[1].clone(), motions);
             GlobalRefinement.Result fresh = refinement(p).refine(l1, truth[1].clone(), motions);
@@ -288,6 +288,7 @@ class GlobalRefinementTest {
             for (int k = 1; k < fresh.motions.length; k++) {
                 assertEquals(fresh.motions[k].angle(), kept.motions[k].angle(), 0);
                 assertEquals(fresh.motions[k].tx(), kept.motions[k].tx(), 0);
+                assertEquals(fresh.motions[k].ty(), kept.motions[k].ty(), 0);
             }
         }
     }
