@@ -10,8 +10,9 @@ import java.util.function.IntConsumer;
  *
  * <p>Hull points lie along curves, so most cells of a fine grid over a large
  * canvas are empty. When the cells asked for would outnumber four per point,
- * the cells keep the size asked for, in an array up to 65,536 cells and else
- * in a hash table of the occupied cells (sparse mode): a hull of 200,000 points on a
+ * the cells keep the size asked for, in an array up to 65,536 cells (or 48
+ * per point, up to 2^20) and else in a hash table of the occupied cells
+ * (sparse mode): a hull of 200,000 points on a
  * canvas 40,000 px wide still gets cells of a few pixels. A coarse index over
  * the same points then answers the queries that would look at many cells
  * (far nearest-point queries, large radii).
@@ -47,6 +48,18 @@ public final class GridIndex {
      */
     private static final int DENSE_CELLS = 1 << 16;
 
+    /**
+     * Beyond {@link #DENSE_CELLS}, fine cells stay in an array while they
+     * number at most this many per point, and at most
+     * {@link #DENSE_CELLS_MOST} (4 MB): a whole pose of 2,700 points on a
+     * canvas of 1,000 x 1,000 px asks for about 100,000 cells of 3 px, and
+     * its queries then read a row's span at once instead of looking up each
+     * cell in the hash table. At most 192 bytes a point, against the
+     * table's 30 or so.
+     */
+    private static final int DENSE_CELLS_PER_POINT = 48;
+    private static final int DENSE_CELLS_MOST = 1 << 20;
+
     /** Rings of fine cells a sparse index looks at itself; wider queries go to its coarse index. */
     private static final int FINE_RINGS = 12;
 
@@ -76,7 +89,9 @@ public final class GridIndex {
         this.nx = (int) Math.floor((b[2] - b[0]) / this.cellSize) + 1;
         this.ny = (int) Math.floor((b[3] - b[1]) / this.cellSize) + 1;
         // fine cells beyond four per point go into an array while it stays small, else a hash table
-        if (!fine || (long) nx * ny <= DENSE_CELLS) {
+        long fineCells = (long) nx * ny;
+        if (!fine || fineCells <= DENSE_CELLS
+                || (fineCells <= (long) DENSE_CELLS_PER_POINT * n && fineCells <= DENSE_CELLS_MOST)) {
             int cells = nx * ny;
             cellStart = new int[cells + 1];
             int[] cellOf = new int[n];

@@ -84,9 +84,15 @@ class GridIndexTest {
     void everyCellStorageGivesTheSameAnswersAsBruteForce() {
         // integer coordinates, so equal distances and the lower-index rule are put to the test
         PointSet p = random(400, 11, 300);
-        Random q = new Random(12);
         // cells of 1 px: a hash table (90,000 cells); 2 px: fine cells in an array; 10 px: a plain array
-        GridIndex[] indices = {new GridIndex(p, 1), new GridIndex(p, 2), new GridIndex(p, 10)};
+        agreeWithBruteForce(p, new GridIndex(p, 1), new GridIndex(p, 2), new GridIndex(p, 10));
+        // 2,000 points: 90,000 cells of 1 px are fewer than 48 per point, so an array again
+        PointSet denser = random(2000, 13, 300);
+        agreeWithBruteForce(denser, new GridIndex(denser, 1));
+    }
+
+    private static void agreeWithBruteForce(PointSet p, GridIndex... indices) {
+        Random q = new Random(12);
         for (int t = 0; t < 600; t++) {
             double x = Math.floor(q.nextDouble() * 400 - 50), y = Math.floor(q.nextDouble() * 400 - 50);
             double limit = t % 2 == 0 ? q.nextDouble() * 8 : q.nextDouble() * 60;
