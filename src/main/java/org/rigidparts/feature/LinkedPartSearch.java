@@ -260,7 +260,10 @@ final class LinkedPartSearch {
             double y = t.applyY(src.points.x(i), src.points.y(i));
             // where the raster says no point lies within its cap, and so within the cut, a query
             // would find none: the term is the cut's, and most wrong turns carry many points there
-            int j = beyond != null && beyond.within(x, y) == 0 ? -1 : dst.index.nearestWithin(x, y, cut);
+            // (a finer level's cut is below the raster's cap: its bound tells where no point is within
+            // the cut either, and the term is the cut's, as when the query finds none)
+            int j = beyond != null && (beyond.within(x, y) == 0 || (cut < beyond.cap() && beyond.at(x, y) >= c2))
+                    ? -1 : dst.index.nearestWithin(x, y, cut);
             double dx = j < 0 ? 0 : dst.points.x(j) - x, dy = j < 0 ? 0 : dst.points.y(j) - y;
             e += w[i] * (j < 0 ? c2 : Math.min(dx * dx + dy * dy, c2));
             if (e >= limit) {
