@@ -89,6 +89,9 @@ final class LinkedPartSearch {
             for (int level = 1; level < cut.length; level++) {
                 double cx = b[0], cy = b[1], ca = b[2];
                 b[3] = Double.POSITIVE_INFINITY; // costs of different levels do not compare
+                // On the last level a candidate must also beat the earlier seeds' best, or this
+                // seed cannot win: its dearer candidates may stop early without changing the answer.
+                double rival = level == cut.length - 1 && best != null ? best[3] : Double.POSITIVE_INFINITY;
                 for (int iy = -1; iy <= 1; iy++) {
                     for (int ix = -1; ix <= 1; ix++) {
                         double px = cx + ix * step, py = cy + iy * step;
@@ -97,7 +100,8 @@ final class LinkedPartSearch {
                         }
                         for (int k = -2; k <= 2; k++) {
                             double a = ca + k * angleStep;
-                            double c = cost(src, dst, about(px, py, parent, a), w, cut[level], b[3], wide);
+                            double c = cost(src, dst, about(px, py, parent, a), w, cut[level],
+                                    Math.min(b[3], rival), wide);
                             if (c < b[3]) {
                                 b = new double[] {px, py, a, c};
                             }
