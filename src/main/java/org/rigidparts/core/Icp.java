@@ -172,6 +172,19 @@ public final class Icp {
     }
 
     /**
+     * {@code r} with its backward error measured: for a registration made
+     * with a {@code mustBeat} its forward error did not pass, whose caller
+     * finds out later that it needs the symmetric error after all. The same
+     * number as a registration that measured it at once.
+     */
+    public Result withBackward(Result r, PointSet src, PointSet dst) {
+        if (src.size() == 0 || dst.size() == 0) {
+            return r;
+        }
+        return new Result(r.transform, r.forwardError, backward(src, dst, r.transform), r.iterations, r.gaveUp);
+    }
+
+    /**
      * Size of the sample on which a motion that gave up settles: enough
      * points for a three-parameter fit to be steady, few enough that its
      * rounds are cheap next to a large cluster's. Against stopping where the

@@ -46,9 +46,10 @@ final class ClusterMatcher {
      * lower error wins. Each direction gives up once it can no longer
      * reach tau within ICP's round limit (see {@link Icp}): most nodes of the
      * tree's upper levels span several parts and creep for dozens of rounds
-     * towards an error far above tau. Side by side, the second direction of a
-     * large pair runs beside the first; it then measures its backward error
-     * even where it cannot win, which changes no choice (see below).
+     * towards an error far above tau. On one thread, each direction's
+     * backward error is measured only where the choice between them needs
+     * it (see below). Side by side, the second direction of a large pair runs
+     * beside the first, and both measure theirs, which changes no choice.
      */
     Icp.Result register(int[] a, int[] b) {
         PointSet pa = pose1.subset(a);
@@ -64,18 +65,31 @@ final class ClusterMatcher {
             Icp.Result second = other.join();
             return second.symmetricError() < first.symmetricError() ? second : first;
         }
-        Icp.Result best = null;
-        for (int flip = 0; flip < 2; flip++) {
-            // the second direction only counts if it beats the first: no backward error otherwise
-            // (its symmetric error is at least its forward error, so a measured one would lose too)
-            Icp.Result r = icp.register(pa, pb, tree, start(turn + flip * Math.PI, ma, mb),
-                    best == null ? INF : best.symmetricError(), threshold);
-            if (best == null || r.symmetricError() < best.symmetricError()) {
-                best = r;
+        // Both directions' forward errors first, the backward errors only where the choice needs
+        // them: a symmetric error is at least its forward error, so when the second direction's
+        // symmetric error is below the first's forward error, the first loses unmeasured. Otherwise
+        // the same errors are measured as when the first measured its own at once, and the same
+        // direction wins (ties to the first).
+        Icp.Result first = icp.register(pa, pb, tree, start(turn, ma, mb), NONE, threshold);
+        Icp.Result second = icp.register(pa, pb, tree, start(turn + Math.PI, ma, mb), NONE, threshold);
+        if (second.forwardError() < first.forwardError()) {
+            second = icp.withBackward(second, pa, pb);
+            if (second.symmetricError() < first.forwardError()) {
+                return second;
             }
+            first = icp.withBackward(first, pa, pb);
+            return second.symmetricError() < first.symmetricError() ? second : first;
         }
-        return best;
+        first = icp.withBackward(first, pa, pb);
+        if (second.forwardError() < first.symmetricError()) {
+            second = icp.withBackward(second, pa, pb);
+            return second.symmetricError() < first.symmetricError() ? second : first;
+        }
+        return first;
     }
+
+    /** A mustBeat no forward error passes: the registration leaves its backward error unmeasured. */
+    private static final double NONE = Double.NEGATIVE_INFINITY;
 
     /** Thesis 3.5.6: turn by {@code angle} about the source centroid, then move it onto the target's. */
     private static RigidTransform start(double angle, Moments ma, Moments mb) {

@@ -88,6 +88,12 @@ class IcpTest {
         assertEquals(Double.POSITIVE_INFINITY, loses.backwardError());
         assertEquals(full.backwardError(), wins.backwardError(), 0.0);
         assertEquals(full.symmetricError(), wins.symmetricError(), 0.0);
+        // measured afterwards, the backward error is the one measured at once
+        Icp.Result later = icp.withBackward(loses, src, dst);
+        assertEquals(full.backwardError(), later.backwardError(), 0.0);
+        assertEquals(full.forwardError(), later.forwardError(), 0.0);
+        assertEquals(full.iterations(), later.iterations());
+        assertEquals(full.transform().tx(), later.transform().tx(), 0.0);
     }
 
     /** A registration heading for a match never gives up on it: the same result as with no level at all. */
