@@ -33,6 +33,8 @@ public final class DistanceBound {
     private static final int TILE_SHIFT = 3;
     private static final int TILE_MASK = (1 << TILE_SHIFT) - 1;
     private static final int TILE_CELLS = 1 << 2 * TILE_SHIFT;
+    /** Cells of the far border on each side: one tile. */
+    private static final int BORDER = 1 << TILE_SHIFT;
 
     private final double cap;
     private final double cap2;
@@ -75,11 +77,13 @@ public final class DistanceBound {
         while (cells(w, side) * (long) cells(h, side) > MAX_CELLS) {
             side *= 1.1;
         }
-        originX = b[0] - margin;
-        originY = b[1] - margin;
+        // a border of one tile on every side: a lookup beyond the raster clamps onto its outermost
+        // cells, which lie beyond the reach of every point (below) and hold the far answer
+        originX = b[0] - margin - BORDER * side;
+        originY = b[1] - margin - BORDER * side;
         inverseCell = 1 / side;
-        nx = cells(w, side);
-        ny = cells(h, side);
+        nx = cells(w, side) + 2 * BORDER;
+        ny = cells(h, side) + 2 * BORDER;
         tilesX = (nx + TILE_MASK) >> TILE_SHIFT;
         int tilesY = (ny + TILE_MASK) >> TILE_SHIFT;
         levelBound = cap2 / LEVELS * SAFETY;
@@ -238,7 +242,11 @@ public final class DistanceBound {
 
     /** A lower bound on min(d^2, cap^2), d the distance from (x, y) to the nearest point. */
     public double at(double x, double y) {
-        int c = cellAt(x, y);
-        return (c >= 0 ? level[c] & 0xff : LEVELS) * levelBound;
+        // Beyond the raster, a place clamps onto the border's outermost cells, which hold the far
+        // answer; so does NaN, which the cast makes 0. A fifth of the lookups of the patch hypotheses
+        // land beyond, too many for a branch that predicts well.
+        int cx = Math.min(nx - 1, Math.max(0, (int) ((x - originX) * inverseCell)));
+        int cy = Math.min(ny - 1, Math.max(0, (int) ((y - originY) * inverseCell)));
+        return (level[slot(cx, cy)] & 0xff) * levelBound;
     }
 }

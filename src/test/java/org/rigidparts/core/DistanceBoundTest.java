@@ -84,7 +84,12 @@ class DistanceBoundTest {
         PointSet p = ring(100, 5);
         DistanceBound b = new DistanceBound(p, 2, 0.5);
         assertEquals(0, b.within(-1e6, 5));
-        assertEquals(4, b.at(1e6, 1e6), 1e-6);
+        // beyond the raster on every side, at infinity and at NaN the bound is the cap's square
+        double[][] beyond = {{1e6, 1e6}, {-1e6, 5}, {5, -1e300}, {50, 1e300}, {Double.NEGATIVE_INFINITY, 0},
+            {0, Double.POSITIVE_INFINITY}, {Double.NaN, 5}, {5, Double.NaN}};
+        for (double[] at : beyond) {
+            assertEquals(4, b.at(at[0], at[1]), 1e-6, at[0] + "," + at[1]);
+        }
         assertEquals(-1, b.within(Double.NaN, 5));
         DistanceBound empty = new DistanceBound(new PointSet(new double[0], new double[0]), 2, 0.5);
         assertEquals(0, empty.within(0, 0));
