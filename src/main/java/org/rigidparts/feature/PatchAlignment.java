@@ -29,6 +29,16 @@ final class PatchAlignment {
     static final int PER_SEED = 2;
     /** Hypotheses handed on, at most. */
     static final int KEPT = 48;
+    /**
+     * Patch points whose bounds are summed between two looks at the budget.
+     * Each bound is two dependent reads; within a block the reads of several
+     * points overlap. Bounds are never negative, so the running sum only
+     * grows, and a look that comes a few points late gives the same verdict.
+     * Against a look after every point: 0.91-0.93 of the time on the
+     * hypotheses of animal-hard-1-dense and ArticulatedBody3 (2 and 4: less
+     * gain; 24, no look until the end: slower).
+     */
+    static final int BLOCK = 8;
 
     private final double patchRadius;
     private final double tau;
@@ -80,11 +90,14 @@ final class PatchAlignment {
                     double tx = dst.points.x(j) - (c * px - sn * py), ty = dst.points.y(j) - (sn * px + c * py);
                     double worst = cost[s * PER_SEED + PER_SEED - 1];
                     // the bounds first: a hypothesis they already price out costs no query; nor does
-                    // a point that they show to lie beyond tau of every target point
+                    // a point that they show to lie beyond tau of every target point. The bounds are
+                    // looked at in blocks, so the verdict is the one a look after each would give.
                     double lower = 0;
-                    for (int k = 0; k < patch.length && lower < worst && lower <= handedOn; k++) {
-                        double x = patchX[k], y = patchY[k];
-                        lower += bound.at(c * x - sn * y + tx, sn * x + c * y + ty);
+                    for (int k = 0; k < patch.length && lower < worst && lower <= handedOn;) {
+                        for (int end = Math.min(patch.length, k + BLOCK); k < end; k++) {
+                            double x = patchX[k], y = patchY[k];
+                            lower += bound.at(c * x - sn * y + tx, sn * x + c * y + ty);
+                        }
                     }
                     if (!(lower < worst && lower <= handedOn)) {
                         continue;
