@@ -30,11 +30,16 @@ public final class StackFiles {
             throw new InputException("Cannot read " + file + ".");
         }
         checkFitsInMemory(file);
-        ImagePlus imp;
-        try {
-            imp = new Opener().openImage(file.getAbsolutePath());
-        } catch (RuntimeException | OutOfMemoryError e) {
-            imp = null;
+        Opener opener = new Opener();
+        ImagePlus imp = null;
+        // a format ImageJ does not know would also get ImageJ's own message, printed to the
+        // console when headless, beside this one: refuse it before opening
+        if (opener.getFileType(file.getAbsolutePath()) != Opener.UNKNOWN) {
+            try {
+                imp = opener.openImage(file.getAbsolutePath());
+            } catch (RuntimeException | OutOfMemoryError e) {
+                imp = null;
+            }
         }
         if (imp == null) {
             throw new InputException("Cannot read " + file + " as an image (a TIFF stack is expected).");

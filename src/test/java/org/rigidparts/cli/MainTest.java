@@ -135,9 +135,20 @@ class MainTest {
         err.reset();
         File notImage = new File(dir, "notes.tif");
         Files.write(notImage.toPath(), "hello".getBytes(StandardCharsets.UTF_8));
-        assertEquals(1, run("segment", "--out", dir.getPath(), notImage.getPath()));
+        // ImageJ's opener prints its own complaint to System.out when headless: only ours may show
+        PrintStream console = System.out;
+        ByteArrayOutputStream printed = new ByteArrayOutputStream();
+        int code;
+        try {
+            System.setOut(new PrintStream(printed, true));
+            code = run("segment", "--out", dir.getPath(), notImage.getPath());
+        } finally {
+            System.setOut(console);
+        }
+        assertEquals(1, code);
         assertTrue(err().contains("Cannot read"), err());
         assertFalse(err().contains("Exception"), err());
+        assertEquals("", new String(printed.toByteArray(), StandardCharsets.UTF_8));
     }
 
     /** A TIFF header that claims two 60000 x 60000 slices, with no pixels behind it. */
