@@ -88,6 +88,9 @@ final class EvaluateCommand extends Command {
                 pool.shutdownNow();
             }
         }
+        if (scores.isEmpty()) {
+            return 1; // every case failed, each with its own line above: no empty table of NaNs
+        }
         out.print(a.has("markdown") ? Benchmark.markdown(methodName, scores) : Benchmark.table(methodName, scores));
         if (a.options.containsKey("csv")) {
             try {

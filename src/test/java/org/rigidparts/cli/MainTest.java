@@ -149,6 +149,12 @@ class MainTest {
         assertTrue(err().contains("Cannot read"), err());
         assertFalse(err().contains("Exception"), err());
         assertEquals("", new String(printed.toByteArray(), StandardCharsets.UTF_8));
+
+        err.reset();
+        out.reset();
+        assertEquals(1, run("evaluate", few.getPath()));
+        assertTrue(err().contains("No ground truth beside"), err());
+        assertEquals("", out(), "a run whose every case failed prints no table");
     }
 
     /** A TIFF header that claims two 60000 x 60000 slices, with no pixels behind it. */
