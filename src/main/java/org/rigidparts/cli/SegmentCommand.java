@@ -21,14 +21,13 @@ import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
 import org.rigidparts.imagej.CaseFiles;
 import org.rigidparts.imagej.ImagePoints;
+import org.rigidparts.imagej.ResultFiles;
 import org.rigidparts.imagej.Sample;
 import org.rigidparts.imagej.StackFiles;
-import org.rigidparts.io.CsvTables;
 import org.rigidparts.core.ProgressListener;
 import org.rigidparts.feature.FeaturePipeline;
 import org.rigidparts.feature.FeatureResult;
 import org.rigidparts.render.DebugPictures;
-import org.rigidparts.render.OverlayPicture;
 
 /** {@code segment}: label stacks, CSV tables and overlay pictures for each input stack. */
 final class SegmentCommand extends Command {
@@ -161,7 +160,7 @@ final class SegmentCommand extends Command {
                     out.printf(Locale.ROOT, "  %-24s %9.1f ms%n", e.getKey(), e.getValue());
                 }
             }
-            write(s, job.stem, job.imp.getWidth(), job.imp.getHeight(), report.outDir);
+            ResultFiles.write(s, job.stem, job.imp.getWidth(), job.imp.getHeight(), report.outDir);
             if (report.debug && o.feature != null) {
                 DebugPictures.write(o.feature, job.imp.getWidth(), job.imp.getHeight(),
                         new File(report.outDir, job.stem + "-matches.png"),
@@ -174,13 +173,5 @@ final class SegmentCommand extends Command {
         out.printf(Locale.ROOT, "%s: %d parts, %d joints%s, %d ms -> %s%n", job.label, s.parts().size(),
                 s.joints().size(), s.confidenceNote(), o.millis, new File(report.outDir, job.stem + "-*"));
         return true;
-    }
-
-    static void write(Segmentation s, String stem, int width, int height, File outDir) throws IOException {
-        StackFiles.save(StackFiles.labelStack(stem + "-labels", width, height, s),
-                new File(outDir, stem + "-labels.tif"));
-        CsvTables.writeParts(new File(outDir, stem + "-parts.csv"), s);
-        CsvTables.writeJoints(new File(outDir, stem + "-joints.csv"), s.joints());
-        OverlayPicture.write(s, width, height, new File(outDir, stem + "-overlay.png"));
     }
 }

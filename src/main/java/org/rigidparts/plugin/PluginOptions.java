@@ -38,9 +38,12 @@ public final class PluginOptions {
     final boolean labelStack;
     final boolean tables;
     final boolean debug;
+    /** The folder the result files go into, or "" to save nothing. */
+    final String saveTo;
 
     private PluginOptions(String method, SegmentationOptions options, boolean labelStack, boolean tables,
-            boolean debug) {
+            boolean debug, String saveTo) {
+        this.saveTo = saveTo;
         this.method = method;
         this.options = options;
         this.labelStack = labelStack;
@@ -66,6 +69,8 @@ public final class PluginOptions {
         gd.addCheckbox("Results_tables", true);
         gd.addCheckbox("Debug_overlays (feature: matches and RANSAC inliers; linear: axes and sub clusters)",
                 false);
+        // a plain text field: a headless ImageJ has no folder chooser to attach to it
+        gd.addStringField("Save_to (folder for the label stack, tables and overlay picture; empty: none)", "", 24);
         gd.addMessage("'auto' derives a value from the resolution; see docs/parameters.md.");
     }
 
@@ -87,6 +92,10 @@ public final class PluginOptions {
         }
         if (gd.getNextBoolean()) {
             b.append(" debug_overlays");
+        }
+        String folder = gd.getNextString().trim();
+        if (!folder.isEmpty()) {
+            b.append(" save_to=[").append(folder).append(']');
         }
         return b.toString();
     }
@@ -136,7 +145,8 @@ public final class PluginOptions {
         boolean tables = macroOptions == null || o.contains("results_tables ");
         // one image at a time: its runs from RANSAC's runners-up may use every core
         b.threads(Math.max(1, Runtime.getRuntime().availableProcessors()));
-        return new PluginOptions(method, b.build(), label, tables, o.contains("debug_overlays "));
+        String saveTo = Macro.getValue(o, "save_to", "").trim();
+        return new PluginOptions(method, b.build(), label, tables, o.contains("debug_overlays "), saveTo);
     }
 
     private static String choice(String o, String key, String[] allowed) {

@@ -6,6 +6,8 @@ import ij.ImageStack;
 import ij.WindowManager;
 import ij.gui.Overlay;
 import ij.measure.ResultsTable;
+import java.io.File;
+import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
@@ -18,6 +20,7 @@ import org.rigidparts.feature.FeatureResult;
 import org.rigidparts.linear.LinearPipeline;
 import org.rigidparts.linear.LinearResult;
 import org.rigidparts.imagej.ImagePoints;
+import org.rigidparts.imagej.ResultFiles;
 import org.rigidparts.imagej.StackFiles;
 
 /**
@@ -76,6 +79,7 @@ public final class RigidPartsMacro {
             PluginOptions o = PluginOptions.parse(options);
             List<Object> results = analyse(imp, o, IjProgress.INSTANCE);
             show(imp, results, o);
+            save(imp, results, o);
             return summary(imp, segmentations(results));
         } catch (InputException e) {
             // a message that stops the macro, as IJ.error does in the GUI
@@ -117,6 +121,41 @@ public final class RigidPartsMacro {
             parts.show(ResultTables.PARTS_TITLE);
             joints.show(ResultTables.JOINTS_TITLE);
         }
+    }
+
+    /**
+     * With {@code save_to}, each result's files in that folder (made if
+     * missing), named as the CLI's {@code segment} names them after the
+     * image's title: {@code <title>-labels.tif}, {@code -parts.csv},
+     * {@code -joints.csv} and {@code -overlay.png}; with {@code method=both},
+     * {@code <title>-feature-...} and {@code <title>-linear-...}. A headless
+     * macro has no windows to save the tables from, so this is its way to
+     * the results.
+     */
+    static void save(ImagePlus imp, List<Object> results, PluginOptions o) {
+        if (o.saveTo.isEmpty()) {
+            return;
+        }
+        File dir = new File(o.saveTo);
+        if (!dir.isDirectory() && !dir.mkdirs()) {
+            throw new InputException("Cannot create the folder " + dir + ".");
+        }
+        List<Segmentation> segs = segmentations(results);
+        String base = fileStem(imp);
+        for (Segmentation s : segs) {
+            String stem = segs.size() > 1 ? base + "-" + s.method() : base;
+            try {
+                ResultFiles.write(s, stem, imp.getWidth(), imp.getHeight(), dir);
+            } catch (IOException e) {
+                throw new InputException("Cannot write the results into " + dir + ": " + e.getMessage() + ".");
+            }
+        }
+    }
+
+    /** The image's title without its extension, with the characters no file name may hold replaced. */
+    static String fileStem(ImagePlus imp) {
+        String t = imp.getShortTitle().replaceAll("[\\\\/:*?\"<>|]", "_").trim();
+        return t.isEmpty() ? "image" : t;
     }
 
     private static List<Segmentation> segmentations(List<Object> results) {

@@ -35,6 +35,7 @@ public class SegmentRigidParts implements PlugIn {
             IJ.resetEscape();
             List<Object> results = RigidPartsMacro.analyse(pair, o, IjProgress.INSTANCE);
             RigidPartsMacro.show(pair, results, o);
+            RigidPartsMacro.save(pair, results, o);
             IJ.showProgress(1.0);
             IJ.showStatus("Rigid Parts: done");
         } catch (InputException e) {

@@ -140,6 +140,32 @@ class PluginLayerTest {
     }
 
     @Test
+    void saveToWritesEachMethodsFilesIntoAFolderItMakes(@org.junit.jupiter.api.io.TempDir java.nio.file.Path tmp)
+            throws java.io.IOException {
+        ImagePlus imp = chain();
+        File dir = tmp.resolve("made/by/save_to").toFile();
+        PluginOptions o = PluginOptions.parse("method=both save_to=[" + dir + "]");
+        RigidPartsMacro.save(imp, RigidPartsMacro.analyse(imp, o, ProgressListener.NONE), o);
+        for (String method : new String[] {"feature", "linear"}) {
+            for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png"}) {
+                assertTrue(new File(dir, "chain3-dense-" + method + suffix).isFile(), method + suffix);
+            }
+        }
+        // the 3-part chain: a header and 3 rows of parts in the feature table
+        assertEquals(4, java.nio.file.Files.readAllLines(new File(dir, "chain3-dense-feature-parts.csv").toPath())
+                .size());
+
+        File blocker = tmp.resolve("a-file").toFile();
+        assertTrue(blocker.createNewFile());
+        PluginOptions bad = PluginOptions.parse("method=linear save_to=[" + new File(blocker, "sub") + "]");
+        assertEquals("Cannot create the folder " + new File(blocker, "sub") + ".", assertThrows(InputException.class,
+                () -> RigidPartsMacro.save(imp, RigidPartsMacro.analyse(imp, bad, ProgressListener.NONE), bad))
+                .getMessage());
+        assertEquals("chain3-dense", RigidPartsMacro.fileStem(imp));
+        assertEquals("a_b", RigidPartsMacro.fileStem(new ImagePlus("a/b.tif", new ij.process.ByteProcessor(2, 2))));
+    }
+
+    @Test
     void moreThanTwoSlicesIsAClearError() {
         ImagePlus one = new ImagePlus("one", new ij.process.ByteProcessor(5, 5));
         assertEquals("The image has 1 slice; exactly 2 (one per pose) are needed.",
