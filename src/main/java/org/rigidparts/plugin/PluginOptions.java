@@ -70,7 +70,7 @@ public final class PluginOptions {
         gd.addCheckbox("Debug_overlays (feature: matches and RANSAC inliers; linear: axes and sub clusters)",
                 false);
         // a plain text field: a headless ImageJ has no folder chooser to attach to it
-        gd.addStringField("Save_to (folder for the label stack, tables and overlay picture; empty: none)", "", 24);
+        gd.addStringField("Save_to folder (label stack, tables, picture; empty: none)", "", 24);
         gd.addMessage("'auto' derives a value from the resolution; see docs/parameters.md.");
     }
 
