@@ -39,17 +39,8 @@ public final class CurveDistance {
      *        is not bridged (two or three times the point spacing)
      */
     public CurveDistance(PointSet points, double reach) {
-        this.points = points;
-        this.reach = reach;
-        this.index = new GridIndex(points, Math.max(1.0, reach / 2));
-        double[] b = points.bounds();
-        minX = b[0];
-        minY = b[1];
-        maxX = b[2];
-        maxY = b[3];
+        this(points, reach, new int[points.size()], new int[points.size()]);
         int n = points.size();
-        left = new int[n];
-        right = new int[n];
         for (int i = 0; i < n; i++) {
             link(i);
         }
