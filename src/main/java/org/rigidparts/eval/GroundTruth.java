@@ -20,6 +20,11 @@ public final class GroundTruth {
         return pose == 1 ? labels1[i] : labels2[i];
     }
 
+    /** A copy of the labels of pose 1 or 2. */
+    public int[] labels(int pose) {
+        return (pose == 1 ? labels1 : labels2).clone();
+    }
+
     public int size(int pose) {
         return pose == 1 ? labels1.length : labels2.length;
     }

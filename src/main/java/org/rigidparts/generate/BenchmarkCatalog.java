@@ -105,7 +105,7 @@ public final class BenchmarkCatalog {
      * tier, parts touch in one of them (where the object allows it: after
      * {@link #TRIES} draws without contact, the last visible pair is kept).
      */
-    static Pose[] posePair(ArticulatedModel model, double upright, Tier tier, Random rng) {
+    public static Pose[] posePair(ArticulatedModel model, double upright, Tier tier, Random rng) {
         HullRenderer renderer = new HullRenderer(CANVAS, CANVAS);
         int[] rest = visibleHull(model, renderer.paint(model, new Pose(CANVAS / 2.0, CANVAS / 2.0, upright)));
         Pose[] fallback = null;

@@ -1,5 +1,10 @@
 package org.rigidparts.generate;
 
+import java.util.ArrayList;
+import java.util.List;
+import org.rigidparts.eval.GroundTruth;
+import org.rigidparts.eval.TrueJoint;
+
 /** A drawn test case: both poses with ground truth, on one canvas. */
 public final class GeneratedCase {
     private final CaseSpec spec;
@@ -26,5 +31,30 @@ public final class GeneratedCase {
 
     public int height() {
         return pose1.height();
+    }
+
+    /** The true part of every point of both poses, and the true joints. */
+    public GroundTruth truth() {
+        int[][] t = new int[2][];
+        for (int pose = 1; pose <= 2; pose++) {
+            RenderedPose r = pose(pose);
+            t[pose - 1] = new int[r.size()];
+            for (int i = 0; i < r.size(); i++) {
+                t[pose - 1][i] = r.truth(i);
+            }
+        }
+        return new GroundTruth(t[0], t[1], trueJoints());
+    }
+
+    /** The true joints: each links a child part to its parent. */
+    public List<TrueJoint> trueJoints() {
+        double[][] j1 = pose1.joints(), j2 = pose2.joints();
+        List<TrueJoint> out = new ArrayList<>();
+        for (int k = 0; k < j1.length; k++) {
+            int child = (int) j1[k][3];
+            int parent = spec.model().parts().get(child - 1).parent() + 1;
+            out.add(new TrueJoint(parent, child, j1[k][0], j1[k][1], j2[k][0], j2[k][1], j1[k][2]));
+        }
+        return out;
     }
 }

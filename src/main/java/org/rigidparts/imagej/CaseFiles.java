@@ -10,7 +10,6 @@ import org.rigidparts.core.PointSet;
 import org.rigidparts.eval.GroundTruth;
 import org.rigidparts.eval.TrueJoint;
 import org.rigidparts.generate.GeneratedCase;
-import org.rigidparts.generate.RenderedPose;
 import org.rigidparts.io.CsvTables;
 
 /**
@@ -110,30 +109,11 @@ public final class CaseFiles {
     /** Writes the three files of a generated case into {@code dir}. */
     public static void write(GeneratedCase c, File dir) throws IOException {
         String name = c.spec().name();
-        RenderedPose r1 = c.pose(1), r2 = c.pose(2);
-        PointSet p1 = r1.points(), p2 = r2.points();
-        int[] t1 = new int[r1.size()], t2 = new int[r2.size()];
-        for (int i = 0; i < t1.length; i++) {
-            t1[i] = r1.truth(i);
-        }
-        for (int i = 0; i < t2.length; i++) {
-            t2[i] = r2.truth(i);
-        }
+        PointSet p1 = c.pose(1).points(), p2 = c.pose(2).points();
+        GroundTruth truth = c.truth();
         StackFiles.saveCompressed(StackFiles.hullStack(name, c.width(), c.height(), p1, p2), new File(dir, name + ".tif"));
-        StackFiles.saveCompressed(StackFiles.labelStack(name + "-truth", c.width(), c.height(), p1, p2, t1, t2),
-                new File(dir, name + "-truth.tif"));
-        CsvTables.writeTrueJoints(new File(dir, name + "-truth.csv"), trueJoints(c));
-    }
-
-    /** The joints of a generated case: each links a child part to its parent. */
-    public static List<TrueJoint> trueJoints(GeneratedCase c) {
-        double[][] j1 = c.pose(1).joints(), j2 = c.pose(2).joints();
-        List<TrueJoint> out = new ArrayList<>();
-        for (int k = 0; k < j1.length; k++) {
-            int child = (int) j1[k][3];
-            int parent = c.spec().model().parts().get(child - 1).parent() + 1;
-            out.add(new TrueJoint(parent, child, j1[k][0], j1[k][1], j2[k][0], j2[k][1], j1[k][2]));
-        }
-        return out;
+        StackFiles.saveCompressed(StackFiles.labelStack(name + "-truth", c.width(), c.height(), p1, p2,
+                truth.labels(1), truth.labels(2)), new File(dir, name + "-truth.tif"));
+        CsvTables.writeTrueJoints(new File(dir, name + "-truth.csv"), truth.joints());
     }
 }

@@ -215,12 +215,12 @@ public final class GlobalRefinement {
         return new GlobalRefinement(this, hiddenCharge, true);
     }
 
-    /** What the energy charges for a hidden point, in points. */
     /** The residual at which a point counts as unexplained, px. */
     public double tau() {
         return tau;
     }
 
+    /** What the energy charges for a hidden point, in points. */
     public double hiddenCharge() {
         return hiddenCharge;
     }
@@ -319,6 +319,9 @@ public final class GlobalRefinement {
     private Result refineFrom(int[] labels1, int[] labels2, RigidTransform[] motions) {
         int given = motions.length - 1;
         int[][] labels = {labels1.clone(), labels2.clone()};
+        if (given == 0) {
+            return nothingExplained(labels1.length, labels2.length);
+        }
         RigidTransform[] t = linkRadius > 0 ? splitDistantPieces(labels, motions) : motions.clone();
         int parts = t.length - 1;
         boolean[] alive = new boolean[parts + 1];
@@ -370,6 +373,17 @@ public final class GlobalRefinement {
         }
         return new Result(r.labels1, r.labels2, r.motions, r.residuals, r.explained, givenMapping, r.energy,
                 r.unlinked, r.hidden, hiddenCharge);
+    }
+
+    /**
+     * The segmentation without parts: every point unassigned and, with no
+     * motion to carry it anywhere, unexplained at a whole point, and no
+     * boundary or part price to pay. A discovery that found nothing ends
+     * here: the labelling needs at least one live part.
+     */
+    private Result nothingExplained(int n1, int n2) {
+        return new Result(new int[n1], new int[n2], new RigidTransform[1], new double[1], 0, new int[1], n1 + n2,
+                0, 0, hiddenCharge);
     }
 
     /**
@@ -786,6 +800,7 @@ public final class GlobalRefinement {
         return out;
     }
 
+    /** Point i's cheapest live part; there is always one (see nothingExplained, dissolve and merge). */
     private int cheapest(double[] cost, int i, int stride, boolean[] alive) {
         int best = -1;
         for (int k = 1; k < stride; k++) {

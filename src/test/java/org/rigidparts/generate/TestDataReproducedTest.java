@@ -43,7 +43,7 @@ class TestDataReproducedTest {
             }
             assertEquals(drawn, stored, spec.name() + " pose " + pose);
         }
-        List<TrueJoint> expected = CaseFiles.trueJoints(g);
+        List<TrueJoint> expected = g.trueJoints();
         List<TrueJoint> actual = c.truth().joints();
         assertEquals(expected.size(), actual.size());
         for (int k = 0; k < expected.size(); k++) {

@@ -380,4 +380,51 @@ class GlobalRefinementTest {
         // neither leg is linked to the top by a joint any more: two sets beyond the first
         assertEquals(2 * mergeCost, swapped.energy - truth.energy, 0.05 * mergeCost);
     }
+
+    /** A discovery that found nothing used to reach the labelling with no live part (Index -1). */
+    @Test
+    void aStartWithoutPartsLeavesEveryPointUnassignedAndUnexplained() {
+        int[][] truth = new int[2][];
+        PointSet[] p = bars(30, truth);
+        GlobalRefinement g = refinement(p);
+        int n1 = p[0].size(), n2 = p[1].size();
+        GlobalRefinement.Result none = g.refine(new int[n1], new int[n2], new RigidTransform[] {null});
+        assertEquals(0, none.partCount());
+        assertEquals(0, java.util.Arrays.stream(none.labels1).max().getAsInt());
+        assertEquals(0, java.util.Arrays.stream(none.labels2).max().getAsInt());
+        assertEquals(0, none.explained);
+        assertEquals(n1 + n2, none.energy, 1e-9);
+
+        // fused with it, a real segmentation is refined from its own labels alone
+        int[] all1 = new int[n1], all2 = new int[n2];
+        java.util.Arrays.fill(all1, 1);
+        java.util.Arrays.fill(all2, 1);
+        GlobalRefinement.Result first = g.refine(all1, all2, new RigidTransform[] {null, RigidTransform.IDENTITY});
+        GlobalRefinement.Result fused = g.fuse(first, none);
+        GlobalRefinement.Result again = g.refine(first.labels1, first.labels2, first.motions);
+        assertTrue(first.energy < none.energy, first.energy + " against " + none.energy);
+        assertEquals(again.partCount(), fused.partCount());
+        assertEquals(again.energy, fused.energy, 1e-9);
+        assertTrue(java.util.Arrays.equals(again.labels1, fused.labels1));
+    }
+
+    /** Parts all below the smallest size a part may have: one is kept, and every point goes to it. */
+    @Test
+    void whenEveryPartIsTooSmallTheLastOneLives() {
+        int[][] truth = new int[2][];
+        PointSet[] p = bars(30, truth);
+        int n1 = p[0].size(), n2 = p[1].size();
+        // a part needs more points than either pose has
+        GlobalRefinement g = new GlobalRefinement(p[0], p[1], 1.5, 2.0, 3.0, 0.5, 5, n1 + 1, n2 + 1, 0);
+        RigidTransform turn = RigidTransform.rotationAbout(Math.toRadians(30), JOINT_X, 0);
+        GlobalRefinement.Result r = g.refine(truth[0], truth[1], new RigidTransform[] {null, RigidTransform.IDENTITY,
+            turn});
+        assertEquals(1, r.partCount());
+        for (int l : r.labels1) {
+            assertEquals(1, l);
+        }
+        for (int l : r.labels2) {
+            assertEquals(1, l);
+        }
+    }
 }
