@@ -13,11 +13,13 @@ final class OptionFlags {
             "joint-neighbours", "adjacency-radius", "normal-neighbours", "normal-radius", "feature-neighbours",
             "feature-radius", "layout", "bins", "distance", "unique", "orient-normals", "ransac-overlap",
             "ransac-confidence", "ransac-iterations", "joint-overlap", "min-weight", "rotation", "min-part",
-            "largest-only", "erode", "refine", "patches", "working-points", "thesis"));
+            "largest-only", "erode", "refine", "patches", "working-points", "thesis", "time-limit"));
 
     static final String HELP = String.join("\n",
             "Parameters (see docs/parameters.md; distances in px, 'auto' derives them from the resolution):",
             "  --seed N                 random seed (default 1)",
+            "  --time-limit S           stop the feature search after S seconds with the result so far,",
+            "                           flagged \"stopped at the time limit\"; 0 = none (segment: 30, evaluate: 0)",
             "  --grow-radius D|auto     region-growing link distance (auto: 2 x resolution)",
             "  --noise-keep F           keep clusters with at least F x the largest's points (default 0.05)",
             "  --min-points N           fewest points per pose (default 10)",
@@ -74,6 +76,9 @@ final class OptionFlags {
                 b = b.build().thesisFeatureChoices();
             }
             b.seed(a.getLong("seed", 1L));
+            if (a.options.containsKey("time-limit")) {
+                b.timeLimitSeconds(number(a, "time-limit"));
+            }
             if (a.options.containsKey("grow-radius")) {
                 b.growRadius(autoOr(a, "grow-radius"));
             }

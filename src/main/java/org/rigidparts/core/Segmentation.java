@@ -23,6 +23,7 @@ public final class Segmentation {
     private final Map<String, Double> stageMillis;
     private final double explained;
     private final int unlinkedSets;
+    private final boolean stoppedAtTimeLimit;
 
     /**
      * Below this share of explained points a segmentation is flagged as
@@ -80,6 +81,37 @@ public final class Segmentation {
         this.stageMillis = Collections.unmodifiableMap(new LinkedHashMap<>(stageMillis));
         this.explained = explained;
         this.unlinkedSets = unlinkedSets;
+        this.stoppedAtTimeLimit = false;
+    }
+
+    private Segmentation(Segmentation s, boolean stoppedAtTimeLimit) {
+        this.method = s.method;
+        this.pose1 = s.pose1;
+        this.pose2 = s.pose2;
+        this.labels1 = s.labels1;
+        this.labels2 = s.labels2;
+        this.parts = s.parts;
+        this.joints = s.joints;
+        this.resolution = s.resolution;
+        this.scale = s.scale;
+        this.stageMillis = s.stageMillis;
+        this.explained = s.explained;
+        this.unlinkedSets = s.unlinkedSets;
+        this.stoppedAtTimeLimit = stoppedAtTimeLimit;
+    }
+
+    /** This result, marked as what the search had when its time limit was reached. */
+    public Segmentation stoppedAtTimeLimit(boolean stopped) {
+        return stopped == stoppedAtTimeLimit ? this : new Segmentation(this, stopped);
+    }
+
+    /**
+     * Whether the search stopped at its time limit (see
+     * SegmentationOptions#timeLimitSeconds) and left steps out: the result
+     * is what it had found by then.
+     */
+    public boolean stoppedAtTimeLimit() {
+        return stoppedAtTimeLimit;
     }
 
     /**
@@ -106,18 +138,23 @@ public final class Segmentation {
     /**
      * ", explained 93.2%", ", explained 71.0%: unreliable, ..." or ", explained
      * 95.0%, 2 groups of parts without a joint to the rest: unreliable, ...",
-     * empty when the share was not measured; for one-line summaries.
+     * with ", stopped at the time limit" where it did; empty when the share
+     * was not measured and the search was not stopped; for one-line summaries.
      */
     public String confidenceNote() {
+        String stopped = stoppedAtTimeLimit ? ", " + TIME_LIMIT_NOTE : "";
         if (Double.isNaN(explained)) {
-            return "";
+            return stopped;
         }
         String unlinked = unlinkedSets == 0 ? ""
                 : unlinkedSets == 1 ? ", 1 group of parts without a joint to the rest"
                         : ", " + unlinkedSets + " groups of parts without a joint to the rest";
-        return String.format(java.util.Locale.ROOT, ", explained %.1f%%%s%s", 100 * explained, unlinked,
+        return String.format(java.util.Locale.ROOT, ", explained %.1f%%%s%s%s", 100 * explained, unlinked, stopped,
                 reliable() ? "" : ": unreliable, check the result");
     }
+
+    /** How summaries, tables and files say that a search stopped at its time limit. */
+    public static final String TIME_LIMIT_NOTE = "stopped at the time limit";
 
     /**
      * False when the explained share was measured and is below

@@ -45,6 +45,7 @@ public final class SegmentationOptions {
     private final boolean patchHypotheses;
     private final int workingPoints;
     private final int threads;
+    private final double timeLimitSeconds;
 
     private SegmentationOptions(Builder b) {
         this.noiseKeepFraction = b.noiseKeepFraction;
@@ -80,6 +81,7 @@ public final class SegmentationOptions {
         this.patchHypotheses = b.patchHypotheses;
         this.workingPoints = b.workingPoints;
         this.threads = b.threads;
+        this.timeLimitSeconds = b.timeLimitSeconds;
     }
 
     public static SegmentationOptions defaults() {
@@ -125,6 +127,7 @@ public final class SegmentationOptions {
         b.patchHypotheses = patchHypotheses;
         b.workingPoints = workingPoints;
         b.threads = threads;
+        b.timeLimitSeconds = timeLimitSeconds;
         return b;
     }
 
@@ -359,6 +362,24 @@ public final class SegmentationOptions {
     }
 
     /**
+     * Seconds after which the feature method stops searching and returns the
+     * segmentation it has, flagged (see Segmentation#stoppedAtTimeLimit); 0,
+     * the default, for no limit. A limit makes a result depend on the
+     * machine's speed whenever it is reached.
+     */
+    public double timeLimitSeconds() {
+        return timeLimitSeconds;
+    }
+
+    /**
+     * The time limit of the CLI's {@code segment} and of the plugin when none
+     * is given, seconds (the library's own default is none): a bound a
+     * folder of images can count on, three times the slowest pair of the
+     * generated benchmark on the machine of docs/benchmarks.md.
+     */
+    public static final double BATCH_TIME_LIMIT = 30;
+
+    /**
      * The thesis's own choices for the feature method (chapter 4): largest
      * overlapping cluster only, no erosion, greedy joint rotation about the
      * contact estimates. Thresholds stay derived from the data.
@@ -387,14 +408,15 @@ public final class SegmentationOptions {
                         + "  feature: normal_radius=%.2f normal_neighbours=%s feature_radius=%.2f "
                         + "feature_neighbours=%s layout=%s bins=%d distance=%s unique=%b orient=%b "
                         + "ransac_overlap=%.2f ransac_confidence=%.3f ransac_max=%d joint_overlap=%.2f "
-                        + "min_weight=%.2f rotation=%s min_part=%.3f largest_only=%b erode=%b refine=%b patches=%b working_points=%s",
+                        + "min_weight=%.2f rotation=%s min_part=%.3f largest_only=%b erode=%b refine=%b patches=%b working_points=%s time_limit=%s",
                 resolution, scale, growRadius(resolution), noiseKeepFraction, seed, matchThreshold(resolution),
                 matchTrim, icpIterations, maxTreeDepth, jointNeighbours, adjacencyRadius(resolution),
                 normalRadius(resolution, scale), count(normalNeighbours), featureRadius(resolution, scale),
                 count(featureNeighbours), histogramLayout, histogramBins(), histogramDistance, uniqueHistograms,
                 orientNormals, ransacOverlap(resolution), ransacConfidence, ransacMaxIterations,
                 jointOverlap(resolution), minJointWeight, jointSearch, minPartFraction, largestOverlapOnly,
-                erodeOverlaps, refine, patchHypotheses, workingPoints == 0 ? "all" : String.valueOf(workingPoints));
+                erodeOverlaps, refine, patchHypotheses, workingPoints == 0 ? "all" : String.valueOf(workingPoints),
+                timeLimitSeconds == 0 ? "none" : String.format(Locale.ROOT, "%gs", timeLimitSeconds));
     }
 
     private static String count(int k) {
@@ -440,8 +462,18 @@ public final class SegmentationOptions {
         private boolean patchHypotheses = true;
         private int workingPoints = DEFAULT_WORKING_POINTS;
         private int threads = 1;
+        private double timeLimitSeconds = 0;
 
         private Builder() {
+        }
+
+        /** @param v seconds, 0 for no limit */
+        public Builder timeLimitSeconds(double v) {
+            if (!(v >= 0) || Double.isInfinite(v)) {
+                throw new IllegalArgumentException("the time limit must be a number of seconds, 0 for none: " + v);
+            }
+            timeLimitSeconds = v;
+            return this;
         }
 
         public Builder largestOverlapOnly(boolean v) {

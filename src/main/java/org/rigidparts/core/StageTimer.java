@@ -3,17 +3,35 @@ package org.rigidparts.core;
 import java.util.LinkedHashMap;
 import java.util.Map;
 
-/** Wall time per pipeline stage, for --verbose and --profile; also reports progress and checks for cancel. */
+/**
+ * Wall time per pipeline stage, for --verbose and --profile; also reports
+ * progress, checks for cancel and holds the run's deadline.
+ */
 public final class StageTimer {
     private final Map<String, Double> millis = new LinkedHashMap<>();
     private final ProgressListener progress;
+    private final Deadline deadline;
     private String current;
     private long start;
     /** The furthest fraction reported: progress never runs back. */
     private double reached;
 
     public StageTimer(ProgressListener progress) {
+        this(progress, Deadline.NONE);
+    }
+
+    public StageTimer(ProgressListener progress, Deadline deadline) {
         this.progress = progress;
+        this.deadline = deadline;
+    }
+
+    /** Whether the run's time is up: optional searches then leave out what is left. */
+    public boolean outOfTime() {
+        return deadline.passed();
+    }
+
+    public Deadline deadline() {
+        return deadline;
     }
 
     /**
@@ -40,9 +58,13 @@ public final class StageTimer {
         }
     }
 
-    /** The listener's cancel flag without its progress: for work running beside the main thread. */
-    public ProgressListener cancelOnly() {
-        return new ProgressListener() {
+    /**
+     * A timer for work running beside the main thread: the same cancel flag
+     * and deadline, no progress (the main thread reports it), stage times of
+     * its own.
+     */
+    public StageTimer beside() {
+        ProgressListener cancelOnly = new ProgressListener() {
             @Override
             public void progress(String stage, double fraction) {
             }
@@ -52,6 +74,7 @@ public final class StageTimer {
                 return progress.isCancelled();
             }
         };
+        return new StageTimer(cancelOnly, deadline);
     }
 
     public Map<String, Double> millis() {

@@ -17,7 +17,7 @@ import org.rigidparts.core.SegmentationOptions;
 public final class Benchmark {
     public static final String CSV_HEADER =
             "case,method,accuracy,adjusted_rand,predicted_parts,true_parts,joint_error_px,scored_points,excluded_points,"
-                    + "resolution,explained,unlinked_sets,reliable";
+                    + "resolution,explained,unlinked_sets,reliable,stopped_at_time_limit";
 
     private Benchmark() {
     }
@@ -66,10 +66,11 @@ public final class Benchmark {
         StringBuilder b = new StringBuilder(CSV_HEADER).append('\n');
         for (Score s : scores) {
             boolean measured = !Double.isNaN(s.explained());
-            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s,%s,%s%n", s.name(), method,
+            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s,%s,%s,%s%n", s.name(), method,
                     s.accuracy(), s.adjustedRand(), s.predictedParts(), s.trueParts(), fmt(s.jointError()),
                     s.scoredPoints(), s.excludedPoints(), s.resolution(), share(s.explained()),
-                    measured ? String.valueOf(s.unlinkedSets()) : "", measured ? (s.reliable() ? "yes" : "no") : ""));
+                    measured ? String.valueOf(s.unlinkedSets()) : "", measured ? (s.reliable() ? "yes" : "no") : "",
+                    s.stoppedAtTimeLimit() ? "yes" : "no"));
         }
         File dir = file.getAbsoluteFile().getParentFile();
         if (dir != null && !dir.isDirectory() && !dir.mkdirs()) {

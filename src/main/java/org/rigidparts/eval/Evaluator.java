@@ -19,7 +19,7 @@ public final class Evaluator {
 
     public static Score evaluate(String name, Segmentation s, GroundTruth truth) {
         return evaluate(name, s.points(1), s.points(2), s.labels(1), s.labels(2), s.joints(), truth,
-                s.resolution(), s.explained()).withUnlinkedSets(s.unlinkedSets());
+                s.resolution(), s.explained()).withOwnFlags(s.unlinkedSets(), s.stoppedAtTimeLimit());
     }
 
     public static Score evaluate(String name, PointSet pose1, PointSet pose2, int[] predicted1, int[] predicted2,

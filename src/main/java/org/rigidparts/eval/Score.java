@@ -13,16 +13,19 @@ public final class Score {
     private final double resolution;
     private final double explained;
     private final int unlinkedSets;
+    private final boolean stoppedAtTimeLimit;
 
     Score(String name, double accuracy, double adjustedRand, int predictedParts, int trueParts, double jointError,
             int scoredPoints, int excludedPoints, double resolution, double explained) {
         this(name, accuracy, adjustedRand, predictedParts, trueParts, jointError, scoredPoints, excludedPoints,
-                resolution, explained, 0);
+                resolution, explained, 0, false);
     }
 
-    Score(String name, double accuracy, double adjustedRand, int predictedParts, int trueParts, double jointError,
-            int scoredPoints, int excludedPoints, double resolution, double explained, int unlinkedSets) {
+    private Score(String name, double accuracy, double adjustedRand, int predictedParts, int trueParts,
+            double jointError, int scoredPoints, int excludedPoints, double resolution, double explained,
+            int unlinkedSets, boolean stoppedAtTimeLimit) {
         this.unlinkedSets = unlinkedSets;
+        this.stoppedAtTimeLimit = stoppedAtTimeLimit;
         this.resolution = resolution;
         this.explained = explained;
         this.name = name;
@@ -59,10 +62,18 @@ public final class Score {
         return unlinkedSets;
     }
 
-    /** The same score, of a segmentation with this many sets of parts no joint links. */
-    Score withUnlinkedSets(int sets) {
+    /** Whether the segmentation stopped at its time limit (see Segmentation#stoppedAtTimeLimit). */
+    public boolean stoppedAtTimeLimit() {
+        return stoppedAtTimeLimit;
+    }
+
+    /**
+     * The same score, of a segmentation with this many sets of parts no joint
+     * links, stopped at its time limit or not.
+     */
+    Score withOwnFlags(int sets, boolean stopped) {
         return new Score(name, accuracy, adjustedRand, predictedParts, trueParts, jointError, scoredPoints,
-                excludedPoints, resolution, explained, sets);
+                excludedPoints, resolution, explained, sets, stopped);
     }
 
     /**

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.rigidparts.core.IntList;
 import org.rigidparts.core.CurveDistance;
+import org.rigidparts.core.Deadline;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.Icp;
 import org.rigidparts.core.Joint;
@@ -37,7 +38,7 @@ public final class FeaturePipeline {
     /** The segmentation together with what the stages saw. */
     public static FeatureResult analyse(PointSet pose1, PointSet pose2, SegmentationOptions options,
             ProgressListener progress) {
-        StageTimer timer = new StageTimer(progress);
+        StageTimer timer = new StageTimer(progress, Deadline.in(options.timeLimitSeconds()));
         timer.begin("Removing noise", 0.0);
         PreparedPair prep = PreparedPair.prepare(pose1, pose2, options).thinned(options.workingPoints());
         double r = prep.resolution(), scale = prep.scale();
@@ -63,7 +64,7 @@ public final class FeaturePipeline {
             refined = bothWays(g, o1, o2, d1, d2, detected, labels1, labels2, options, r, scale, tau, timer, shared);
             // The same search once more with hidden points charged less, judged at that charge: a
             // cheap hidden point misleads the search's own choices but judges finished results better.
-            if (LENIENT_HIDDEN != g.hiddenCharge()) {
+            if (LENIENT_HIDDEN != g.hiddenCharge() && !timer.outOfTime()) {
                 Refined lenient = bothWays(g.withHiddenCharge(LENIENT_HIDDEN), o1, o2, d1, d2, detected, labels1,
                         labels2, options, r, scale, tau, timer, shared);
                 if (lenient.result.energyAt(LENIENT_HIDDEN) < refined.result.energyAt(LENIENT_HIDDEN)) {
@@ -110,7 +111,8 @@ public final class FeaturePipeline {
         timer.end();
         Segmentation s = new Segmentation(NAME, prep.input(1), prep.input(2), input1, input2, parts, joints,
                 prep.inputResolution(), scale, timer.millis(),
-                refined != null ? refined.result.explained : Double.NaN, refined != null ? refined.result.unlinked : 0);
+                refined != null ? refined.result.explained : Double.NaN, refined != null ? refined.result.unlinked : 0)
+                .stoppedAtTimeLimit(timer.deadline().reached());
         progress.progress("Done", 1.0);
         return new FeatureResult(s, prep, diagnostics);
     }
@@ -170,7 +172,7 @@ public final class FeaturePipeline {
         // the discovery grows its clusters in pose 1, and where limbs overlap there, one cluster
         // holds several of them, while pose 2 may show them apart. So such a result is weighed
         // against the whole search run from pose 2 to pose 1.
-        if (refined.result.unlinked > 0) {
+        if (refined.result.unlinked > 0 && !timer.outOfTime()) {
             Refined other = reversed(g, o1, o2, d1, d2, options, r, scale, timer);
             if (other != null && other.result.energy < refined.result.energy) {
                 refined = other;
@@ -208,13 +210,13 @@ public final class FeaturePipeline {
         timer.begin("Reseeding", 0.9);
         refined = reseeded(o1, o2, d1, d2, refined, options, r, scale, timer, shared, pool, false);
         timer.begin("Fusing", 0.92);
-        refined = fused(o1, refined, pool, options, r);
+        refined = fused(o1, refined, pool, options, r, timer);
         Refined first = pool.get(0), fusedBest = refined;
         refined = finished(o1, o2, d1, d2, refined, options, r, scale, tau, timer, shared);
         // The energy before the last stages foretells the energy after them poorly: a first
         // part that took several limbs at once comes out right once the limb splits have cut
         // it up. So an unreliable result is weighed against the first run's, finished too.
-        if (first != fusedBest && !reliable(refined)) {
+        if (first != fusedBest && !reliable(refined) && !timer.outOfTime()) {
             Refined other = finished(o1, o2, d1, d2, first, options, r, scale, tau, timer, shared);
             if (other.result.energy < refined.result.energy) {
                 refined = other;
@@ -223,7 +225,7 @@ public final class FeaturePipeline {
         // A cluster that holds several limbs touches its parent at each of their joints, and
         // the mean of its contacts lies at none of them. So an unreliable result is weighed
         // against a second search that links each contact place on its own.
-        if (!reliable(refined)) {
+        if (!reliable(refined) && !timer.outOfTime()) {
             Refined other = bySite(g, o1, o2, d1, d2, pool, options, r, scale, tau, timer, shared);
             if (other.result.energy < refined.result.energy) {
                 refined = other;
@@ -399,6 +401,7 @@ public final class FeaturePipeline {
         if (threads <= 1) {
             for (int v = 1; v <= n; v++) {
                 out[v - 1] = alternative(g, o1, o2, d1, d2, options, r, scale, timer, shared, v);
+                // null also when the time is up: the runners-up left end there
                 if (out[v - 1] == null) {
                     break;
                 }
@@ -410,7 +413,7 @@ public final class FeaturePipeline {
         List<java.util.concurrent.Callable<Refined>> jobs = new ArrayList<>();
         for (int v = 1; v <= n; v++) {
             final int variant = v;
-            final StageTimer own = new StageTimer(timer.cancelOnly());
+            final StageTimer own = timer.beside();
             jobs.add(() -> alternative(g, o1, o2, d1, d2, options, r, scale, own, shared, variant));
         }
         return Jobs.sideBySide(jobs, threads).toArray(new Refined[0]);
@@ -432,8 +435,11 @@ public final class FeaturePipeline {
         int threads = Math.min(LrpRansac.ALTERNATIVES + 1, options.threads());
         for (int v = 0; v <= LrpRansac.ALTERNATIVES; v++) {
             final int variant = v;
-            final StageTimer own = threads > 1 ? new StageTimer(timer.cancelOnly()) : timer;
+            final StageTimer own = threads > 1 ? timer.beside() : timer;
             jobs.add(() -> {
+                if (variant > 0 && own.outOfTime()) {
+                    return null; // as when RANSAC has no more runners-up
+                }
                 IterativeSegmentation run = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
                         new FeatureDiagnostics(), own, variant, shared).withContactSites();
                 List<DetectedPart> found = run.run();
@@ -456,12 +462,16 @@ public final class FeaturePipeline {
             }
         }
         best = reseeded(o1, o2, d1, d2, best, options, r, scale, timer, shared, all, true);
-        return finished(o1, o2, d1, d2, fused(o1, best, all, options, r), options, r, scale, tau, timer, shared);
+        return finished(o1, o2, d1, d2, fused(o1, best, all, options, r, timer), options, r, scale, tau, timer,
+                shared);
     }
 
     private static Refined alternative(GlobalRefinement g, PointSet o1, PointSet o2, Descriptors d1,
             Descriptors d2, SegmentationOptions options, double r, double scale, StageTimer timer,
             IterativeSegmentation.Shared shared, int variant) {
+        if (timer.outOfTime()) {
+            return null;
+        }
         IterativeSegmentation alt = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
                 new FeatureDiagnostics(), timer, variant, shared);
         List<DetectedPart> found = alt.run();
@@ -492,7 +502,7 @@ public final class FeaturePipeline {
         Refined best = found;
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
         int threads = options.threads();
-        for (int round = 0; round < RESEED_ROUNDS && !reliable(best); round++) {
+        for (int round = 0; round < RESEED_ROUNDS && !reliable(best) && !timer.outOfTime(); round++) {
             Refined start = best;
             List<java.util.concurrent.Callable<Refined>> jobs = new ArrayList<>();
             for (int k = 1; k <= start.result.partCount(); k++) {
@@ -502,9 +512,12 @@ public final class FeaturePipeline {
                 }
                 RigidTransform motion = start.result.motions[k];
                 for (int mode = 0; mode <= (bothWays ? 1 : 0); mode++) {
-                    StageTimer own = threads > 1 ? new StageTimer(timer.cancelOnly()) : timer;
+                    StageTimer own = threads > 1 ? timer.beside() : timer;
                     boolean bySite = mode == 1;
                     jobs.add(() -> {
+                        if (own.outOfTime()) {
+                            return null;
+                        }
                         IterativeSegmentation run = new IterativeSegmentation(o1, o2, d1, d2, options, r, scale,
                                 new FeatureDiagnostics(), own, 0, shared).seededWith(m1, m2, motion);
                         if (bySite) {
@@ -519,6 +532,9 @@ public final class FeaturePipeline {
             }
             // runs that only read what the first run left: side by side they give the same result
             for (Refined other : threads > 1 ? Jobs.sideBySide(jobs, threads) : Jobs.inOrder(jobs)) {
+                if (other == null) {
+                    continue; // left out at the time limit
+                }
                 pool.add(other);
                 if (other.result.energy < best.result.energy) {
                     best = other;
@@ -540,12 +556,15 @@ public final class FeaturePipeline {
      * single discovery, so their joints are linked by contact.
      */
     private static Refined fused(PointSet o1, Refined best, List<Refined> pool, SegmentationOptions options,
-            double r) {
+            double r, StageTimer timer) {
         GlobalRefinement g = best.refinement;
         List<Refined> order = new ArrayList<>(pool);
         order.sort((x, y) -> Double.compare(x.result.energy, y.result.energy));
         Refined fused = best;
         for (Refined other : order) {
+            if (timer.outOfTime()) {
+                break;
+            }
             if (other == fused) {
                 continue;
             }
@@ -562,14 +581,14 @@ public final class FeaturePipeline {
     private static Refined finish(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
             SegmentationOptions options, double r, double scale, double tau, StageTimer timer, LimbSplits limbs) {
         timer.begin("Missed parts", 0.93);
-        Refined refined = addMissedParts(o1, o2, d1, d2, found, options, r, scale, tau);
+        Refined refined = addMissedParts(o1, o2, d1, d2, found, options, r, scale, tau, timer);
         refined = dropUnhinged(o1, refined, options, r, scale);
         timer.begin("Limb splits", 0.935);
-        refined = splitLimbs(o1, refined, options, r, limbs);
+        refined = splitLimbs(o1, refined, options, r, limbs, timer);
         timer.begin("Pruning parts", 0.94);
         refined = pruned(o1, refined);
         timer.begin("Piece splits", 0.945);
-        Refined split = splitPieces(o1, o2, refined, options, r, tau);
+        Refined split = splitPieces(o1, o2, refined, options, r, tau, timer);
         if (split == refined) {
             return refined;
         }
@@ -587,7 +606,7 @@ public final class FeaturePipeline {
             IterativeSegmentation.Shared shared) {
         Refined refined = found;
         LimbSplits limbs = shared.limbSplits(() -> limbSplits(o1, o2, options, r, tau));
-        for (int pass = 0; pass < FINISH_PASSES; pass++) {
+        for (int pass = 0; pass < FINISH_PASSES && (pass == 0 || !timer.outOfTime()); pass++) {
             Refined again = finish(o1, o2, d1, d2, refined, options, r, scale, tau, timer, limbs);
             if (again == refined || (pass > 0 && !(again.result.energy < refined.result.energy))) {
                 break;
@@ -631,12 +650,12 @@ public final class FeaturePipeline {
      * linked by a joint to the part it touches most.
      */
     private static Refined addMissedParts(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
-            SegmentationOptions options, double r, double scale, double tau) {
+            SegmentationOptions options, double r, double scale, double tau, StageTimer timer) {
         double reach = CURVE_REACH * r, grow = options.growRadius(r);
         MissedParts missed = new MissedParts(o1, o2, d1.normals, d2.normals, tau, grow,
                 2 * options.featureRadius(r, scale), Math.max(r, 3.0), reach, options.minPartPoints(o1.size()));
         Refined best = found;
-        for (int round = 0; round < MISSED_ROUNDS; round++) {
+        for (int round = 0; round < MISSED_ROUNDS && !timer.outOfTime(); round++) {
             boolean better = false;
             GlobalRefinement.Result res = best.result;
             boolean[] free2 = missed.unexplained(2, res.labels1, res.labels2, res.motions);
@@ -710,9 +729,9 @@ public final class FeaturePipeline {
     }
 
     private static Refined splitLimbs(PointSet o1, Refined found, SegmentationOptions options, double r,
-            LimbSplits splits) {
+            LimbSplits splits, StageTimer timer) {
         double adjacency = 2 * options.growRadius(r);
-        return inRounds(found, LIMB_ROUNDS, LIMB_PROPOSALS,
+        return inRounds(found, LIMB_ROUNDS, LIMB_PROPOSALS, timer,
                 best -> splits.propose(best.result.labels1, best.result.labels2, best.result.motions),
                 (best, prop) -> withPart(o1, best, prop.members1, prop.members2, prop.motion, prop.parent,
                         new double[] {prop.pivotX, prop.pivotY, prop.motion.applyX(prop.pivotX, prop.pivotY),
@@ -723,13 +742,13 @@ public final class FeaturePipeline {
      * Proposals kept by the energy, in rounds at most: each round offers the
      * first {@code perRound} proposals for the best segmentation so far, in
      * their order, and keeps the first whose refined segmentation ends at a
-     * lower energy; a round that keeps none ends them.
+     * lower energy; a round that keeps none ends them, and so does the time limit.
      */
-    private static <P> Refined inRounds(Refined found, int rounds, int perRound,
+    private static <P> Refined inRounds(Refined found, int rounds, int perRound, StageTimer timer,
             java.util.function.Function<Refined, List<P>> propose,
             java.util.function.BiFunction<Refined, P, Refined> withProposal) {
         Refined best = found;
-        for (int round = 0; round < rounds; round++) {
+        for (int round = 0; round < rounds && !timer.outOfTime(); round++) {
             List<P> props = propose.apply(best);
             Refined better = null;
             for (int p = 0; p < Math.min(perRound, props.size()) && better == null; p++) {
@@ -757,11 +776,11 @@ public final class FeaturePipeline {
      * the part's label; the others become parts linked by contact.
      */
     private static Refined splitPieces(PointSet o1, PointSet o2, Refined found, SegmentationOptions options,
-            double r, double tau) {
+            double r, double tau, StageTimer timer) {
         double adjacency = 2 * options.growRadius(r);
         PieceSplits splits = new PieceSplits(o1, o2, tau, CURVE_REACH * r, adjacency, options.minPartPoints(o1.size()),
                 new Icp(options.icpIterations(), options.matchTrim()));
-        return inRounds(found, PIECE_ROUNDS, PIECE_PROPOSALS,
+        return inRounds(found, PIECE_ROUNDS, PIECE_PROPOSALS, timer,
                 best -> splits.propose(best.result.labels1, best.result.labels2, best.result.motions),
                 (best, prop) -> withPieces(o1, best, prop, adjacency));
     }

@@ -98,7 +98,8 @@ final class IterativeSegmentation {
 
     List<DetectedPart> run() {
         CountingRandom rng = new CountingRandom(options.seed());
-        for (int restart = 0; restart <= MAX_RESTARTS; restart++) {
+        // past the time limit no part is added after the first
+        for (int restart = 0; restart <= MAX_RESTARTS && (restart == 0 || !timer.outOfTime()); restart++) {
             DetectedPart lrp = restart == 0 && seedMembers != null
                     ? addPart(seedMembers[0], seedMembers[1], seedMotion, 0, null)
                     : largestRigidPart(rng, restart == 0 && seedMembers == null);
@@ -108,7 +109,7 @@ final class IterativeSegmentation {
             timer.begin("Part detection", 0.6);
             Deque<DetectedPart> stack = new ArrayDeque<>();
             stack.push(lrp);
-            while (!stack.isEmpty()) {
+            while (!stack.isEmpty() && !timer.outOfTime()) {
                 DetectedPart linked = detectLinked(stack.peek());
                 if (linked == null) {
                     stack.pop();

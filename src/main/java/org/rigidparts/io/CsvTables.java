@@ -20,7 +20,8 @@ import org.rigidparts.eval.TrueJoint;
 
 /** The CSV tables of parts and joints, written and read with a fixed dot decimal separator. */
 public final class CsvTables {
-    public static final String PARTS_HEADER = "part,points1,points2,rotation_deg,tx,ty,residual";
+    /** The last column says of every row whether the search stopped at its time limit (yes or no). */
+    public static final String PARTS_HEADER = "part,points1,points2,rotation_deg,tx,ty,residual,stopped_at_time_limit";
     public static final String JOINTS_HEADER = "joint,part_a,part_b,x1,y1,x2,y2";
     public static final String TRUE_JOINTS_HEADER = "joint,part_a,part_b,x1,y1,x2,y2,radius";
 
@@ -30,10 +31,11 @@ public final class CsvTables {
     public static void writeParts(File file, Segmentation s) throws IOException {
         try (Writer w = open(file)) {
             w.write(PARTS_HEADER + "\n");
+            String stopped = s.stoppedAtTimeLimit() ? "yes" : "no";
             for (Part p : s.parts()) {
-                w.write(String.format(Locale.ROOT, "%d,%d,%d,%.4f,%.4f,%.4f,%.4f%n", p.id(), p.pointsInPose1(),
+                w.write(String.format(Locale.ROOT, "%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%s%n", p.id(), p.pointsInPose1(),
                         p.pointsInPose2(), p.transform().angleDegrees(), p.transform().tx(), p.transform().ty(),
-                        p.residual()));
+                        p.residual(), stopped));
             }
         }
     }

@@ -31,6 +31,7 @@ public final class PluginOptions {
         {"Seed", "1"},
         {"Working_points (per pose; all = every point)",
             String.valueOf(SegmentationOptions.DEFAULT_WORKING_POINTS)},
+        {"Time_limit (s; 0 = none)", String.valueOf((int) SegmentationOptions.BATCH_TIME_LIMIT)},
     };
 
     final String method;
@@ -131,6 +132,8 @@ public final class PluginOptions {
             if (!Double.isNaN(seed)) {
                 b.seed((long) seed);
             }
+            double limit = number(o, "time_limit", true);
+            b.timeLimitSeconds(Double.isNaN(limit) ? SegmentationOptions.BATCH_TIME_LIMIT : limit);
             String working = Macro.getValue(o, "working_points", "");
             if (working.equalsIgnoreCase("all")) {
                 b.workingPoints(0);
@@ -145,8 +148,13 @@ public final class PluginOptions {
         boolean tables = macroOptions == null || o.contains("results_tables ");
         // one image at a time: its runs from RANSAC's runners-up may use every core
         b.threads(Math.max(1, Runtime.getRuntime().availableProcessors()));
-        String saveTo = Macro.getValue(o, "save_to", "").trim();
-        return new PluginOptions(method, b.build(), label, tables, o.contains("debug_overlays "), saveTo);
+        return new PluginOptions(method, b.build(), label, tables, o.contains("debug_overlays "),
+                saveTo(macroOptions));
+    }
+
+    /** The {@code save_to} folder of macro options, "" for none (also for no options). */
+    static String saveTo(String macroOptions) {
+        return macroOptions == null ? "" : Macro.getValue(macroOptions + " ", "save_to", "").trim();
     }
 
     private static String choice(String o, String key, String[] allowed) {

@@ -25,6 +25,7 @@ public final class ResultTables {
             table.addValue("dx", p.transform().tx());
             table.addValue("dy", p.transform().ty());
             table.addValue("Residual", p.residual());
+            table.addValue("Stopped at time limit", s.stoppedAtTimeLimit() ? "yes" : "no");
         }
     }
 
