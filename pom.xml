@@ -100,6 +100,10 @@
         <version>3.4.2</version>
         <configuration>
           <finalName>Rigid_Parts-${project.version}</finalName>
+          <archive>
+            <!-- Implementation-Version: the version an error report names -->
+            <manifest><addDefaultImplementationEntries>true</addDefaultImplementationEntries></manifest>
+          </archive>
         </configuration>
       </plugin>
       <plugin>
@@ -129,6 +133,9 @@
               <transformers>
                 <transformer implementation="org.apache.maven.plugins.shade.resource.ManifestResourceTransformer">
                   <mainClass>org.rigidparts.cli.Main</mainClass>
+                  <manifestEntries>
+                    <Implementation-Version>${project.version}</Implementation-Version>
+                  </manifestEntries>
                 </transformer>
               </transformers>
             </configuration>

@@ -7,11 +7,8 @@ import java.io.PrintStream;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
+import java.util.HashSet;
 import java.util.List;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
 import org.rigidparts.Method;
 import org.rigidparts.core.InputException;
 import org.rigidparts.core.Joint;
@@ -33,13 +30,17 @@ final class EvaluateCommand extends Command {
     @Override
     int execute(String[] argv) {
         Args a = Args.parse(argv, 1, OptionFlags.with("method", "csv", "labels", "joints", "threads"),
-                Collections.singleton("markdown"));
+                new HashSet<>(Arrays.asList("markdown", "verbose")));
         if (a.positional.isEmpty()) {
             throw new Args.UsageException("evaluate needs a case file or a folder of cases.");
         }
         List<Score> scores = new ArrayList<>();
         String methodName;
-        int failures = 0;
+        // a bug's report goes beside the scores, or into the working folder without --csv
+        File csv = a.options.containsKey("csv") ? new File(a.get("csv", "")).getAbsoluteFile() : null;
+        File errorDir = csv != null && csv.getParentFile() != null ? csv.getParentFile() : new File(".");
+        Batch batch = new Batch(err, a.has("verbose"), errorDir, String.join(" ", argv));
+        int inputs = 1;
         if (a.options.containsKey("labels")) {
             if (a.positional.size() != 1) {
                 throw new Args.UsageException("--labels scores one case at a time.");
@@ -50,46 +51,23 @@ final class EvaluateCommand extends Command {
             Method method = Method.parse(a.get("method", "feature"));
             methodName = method.key();
             SegmentationOptions options = OptionFlags.parse(a);
-            int threads = threads(a);
-            // Files are read one after the other (ImageJ's readers share state), the cases are
-            // segmented in parallel; scores keep the input order, so output does not depend on threads.
-            List<CaseFiles> cases = new ArrayList<>();
+            List<Batch.Item<Score>> items = new ArrayList<>();
             for (File f : expand(a.positional)) {
-                try {
-                    cases.add(CaseFiles.read(f));
-                } catch (InputException e) {
-                    err.println("rigid-parts: " + f + ": " + e.getMessage());
-                    failures++;
+                items.add(new Batch.Item<>(f.getPath(), CaseFiles.stem(f), () -> {
+                    CaseFiles c = Batch.read(() -> CaseFiles.read(f));
+                    return Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), method, options);
+                }));
+            }
+            // scores keep the input order, so the output does not depend on the threads
+            for (Score sc : batch.run(items, threads(a))) {
+                if (sc != null) {
+                    scores.add(sc);
                 }
             }
-            ExecutorService pool = Executors.newFixedThreadPool(threads);
-            try {
-                List<Future<Score>> pending = new ArrayList<>();
-                for (CaseFiles c : cases) {
-                    pending.add(pool.submit(() -> Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(),
-                            method, options)));
-                }
-                for (int k = 0; k < pending.size(); k++) {
-                    try {
-                        scores.add(pending.get(k).get());
-                    } catch (ExecutionException e) {
-                        Throwable cause = e.getCause();
-                        if (!(cause instanceof InputException)) {
-                            throw new IllegalStateException(cause);
-                        }
-                        err.println("rigid-parts: " + cases.get(k).name() + ": " + cause.getMessage());
-                        failures++;
-                    } catch (InterruptedException e) {
-                        Thread.currentThread().interrupt();
-                        throw new IllegalStateException("interrupted", e);
-                    }
-                }
-            } finally {
-                pool.shutdownNow();
-            }
+            inputs = items.size();
         }
         if (scores.isEmpty()) {
-            return 1; // every case failed, each with its own line above: no empty table of NaNs
+            return batch.finish(inputs); // every case failed, each with its own line above: no empty table of NaNs
         }
         out.print(a.has("markdown") ? Benchmark.markdown(methodName, scores) : Benchmark.table(methodName, scores));
         if (a.options.containsKey("csv")) {
@@ -100,7 +78,7 @@ final class EvaluateCommand extends Command {
                 return 1;
             }
         }
-        return failures == 0 ? 0 : 1;
+        return batch.finish(inputs);
     }
 
     /** {@code --threads N}, default: one per core. */

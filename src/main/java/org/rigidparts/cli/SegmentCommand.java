@@ -9,24 +9,19 @@ import java.util.Arrays;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
 import org.rigidparts.Method;
 import org.rigidparts.RigidParts;
-import org.rigidparts.core.InputException;
 import org.rigidparts.core.PointSet;
+import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.feature.FeaturePipeline;
+import org.rigidparts.feature.FeatureResult;
 import org.rigidparts.imagej.CaseFiles;
 import org.rigidparts.imagej.ImagePoints;
 import org.rigidparts.imagej.ResultFiles;
 import org.rigidparts.imagej.Sample;
 import org.rigidparts.imagej.StackFiles;
-import org.rigidparts.core.ProgressListener;
-import org.rigidparts.feature.FeaturePipeline;
-import org.rigidparts.feature.FeatureResult;
 import org.rigidparts.render.DebugPictures;
 
 /** {@code segment}: label stacks, CSV tables and overlay pictures for each input stack. */
@@ -43,61 +38,59 @@ final class SegmentCommand extends Command {
                 new HashSet<>(Arrays.asList("verbose", "debug", "profile")));
         Method method = Method.parse(a.get("method", "feature"));
         SegmentationOptions options = OptionFlags.parse(a);
+        if (!a.options.containsKey("time-limit")) {
+            options = options.toBuilder().timeLimitSeconds(SegmentationOptions.BATCH_TIME_LIMIT).build();
+        }
         File outDir = new File(a.get("out", "rigid-parts-out"));
-        Report report = new Report(a.has("verbose"), a.has("profile"), a.has("debug"), outDir);
         int threads = EvaluateCommand.threads(a);
-        int failures = 0;
-        // Stacks are read one after the other (ImageJ's readers share state), segmented in
-        // parallel, one stack per thread, and written and reported in the input order.
-        List<Job> jobs = new ArrayList<>();
-        if (a.positional.isEmpty()) {
-            jobs.add(new Job("sample " + SAMPLE_NAME + ".tif", SAMPLE_NAME, Sample.open()));
-        }
-        for (String path : a.positional) {
-            File f = new File(path);
-            try {
-                jobs.add(new Job(path, CaseFiles.stem(f), StackFiles.open(f)));
-            } catch (InputException e) {
-                err.println("rigid-parts: " + e.getMessage());
-                failures++;
-            }
-        }
+        List<String> inputs = a.positional;
         // a single stack gets the threads for its own runs from RANSAC's runners-up instead
-        SegmentationOptions perJob = jobs.size() == 1 ? options.toBuilder().threads(threads).build() : options;
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, Math.max(1, jobs.size())));
-        try {
-            List<Future<Outcome>> pending = new ArrayList<>();
-            for (Job job : jobs) {
-                pending.add(pool.submit(() -> segment(job, method, perJob)));
-            }
-            for (int k = 0; k < jobs.size(); k++) {
-                failures += report(jobs.get(k), await(pending.get(k)), options, report) ? 0 : 1;
-            }
-        } finally {
-            pool.shutdownNow();
+        SegmentationOptions perJob = inputs.size() <= 1 ? options.toBuilder().threads(threads).build() : options;
+        Batch batch = new Batch(err, a.has("verbose"), outDir, String.join(" ", argv));
+        List<Batch.Item<Outcome>> items = new ArrayList<>();
+        if (inputs.isEmpty()) {
+            items.add(new Batch.Item<>("sample " + SAMPLE_NAME + ".tif", SAMPLE_NAME,
+                    () -> segment(Batch.read(Sample::open), method, perJob)));
         }
-        return failures == 0 ? 0 : 1;
+        for (String path : inputs) {
+            File f = new File(path);
+            items.add(new Batch.Item<>(path, CaseFiles.stem(f),
+                    () -> segment(Batch.read(() -> StackFiles.open(f)), method, perJob)));
+        }
+        Report report = new Report(a.has("verbose"), a.has("profile"), a.has("debug"), outDir);
+        List<Outcome> outcomes = batch.run(items, threads);
+        for (int k = 0; k < items.size(); k++) {
+            Batch.Item<Outcome> item = items.get(k);
+            if (outcomes.get(k) == null) {
+                continue; // reported by the batch
+            }
+            try {
+                report(item, outcomes.get(k), options, report);
+            } catch (IOException e) {
+                batch.failed("rigid-parts: " + item.label + ": cannot write the results: " + e.getMessage() + ".");
+            } catch (RuntimeException | OutOfMemoryError e) {
+                batch.fail(item.label, item.stem, e);
+            }
+        }
+        return batch.finish(items.size());
     }
 
-    /** One input stack. */
-    private static final class Job {
-        final String label;
-        final String stem;
-        final ImagePlus imp;
-
-        Job(String label, String stem, ImagePlus imp) {
-            this.label = label;
-            this.stem = stem;
-            this.imp = imp;
-        }
-    }
-
-    /** What segmenting one stack gave: a result or the one-sentence reason it failed. */
+    /** What segmenting one stack gave. */
     private static final class Outcome {
-        Segmentation segmentation;
-        FeatureResult feature;
-        long millis;
-        String failure;
+        final Segmentation segmentation;
+        /** What the feature method saw, for --debug; null for the linear method. */
+        final FeatureResult feature;
+        final int width;
+        final int height;
+        final long millis;
+
+        Outcome(Segmentation segmentation, FeatureResult feature, int width, int height, long millis) {
+            this.segmentation = segmentation;
+            this.feature = feature;
+            this.width = width;
+            this.height = height;
+            this.millis = millis;
+        }
     }
 
     private static final class Report {
@@ -114,64 +107,37 @@ final class SegmentCommand extends Command {
         }
     }
 
-    private static Outcome segment(Job job, Method method, SegmentationOptions options) {
-        Outcome o = new Outcome();
-        try {
-            long t0 = System.nanoTime();
-            PointSet[] poses = ImagePoints.fromStack(job.imp);
-            if (method == Method.FEATURE) {
-                o.feature = FeaturePipeline.analyse(poses[0], poses[1], options, ProgressListener.NONE);
-                o.segmentation = o.feature.segmentation();
-            } else {
-                o.segmentation = RigidParts.segment(poses[0], poses[1], method, options);
-            }
-            o.millis = (System.nanoTime() - t0) / 1_000_000;
-        } catch (InputException e) {
-            o.failure = e.getMessage();
-        } catch (OutOfMemoryError e) {
-            o.failure = "too large for memory; give Java more with -Xmx.";
+    private static Outcome segment(ImagePlus imp, Method method, SegmentationOptions options) {
+        long t0 = System.nanoTime();
+        PointSet[] poses = ImagePoints.fromStack(imp);
+        FeatureResult feature = null;
+        Segmentation s;
+        if (method == Method.FEATURE) {
+            feature = FeaturePipeline.analyse(poses[0], poses[1], options, ProgressListener.NONE);
+            s = feature.segmentation();
+        } else {
+            s = RigidParts.segment(poses[0], poses[1], method, options);
         }
-        return o;
+        return new Outcome(s, feature, imp.getWidth(), imp.getHeight(), (System.nanoTime() - t0) / 1_000_000);
     }
 
-    private static Outcome await(Future<Outcome> f) {
-        try {
-            return f.get();
-        } catch (ExecutionException e) {
-            throw new IllegalStateException(e.getCause());
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted", e);
-        }
-    }
-
-    private boolean report(Job job, Outcome o, SegmentationOptions options, Report report) {
-        if (o.failure != null) {
-            err.println("rigid-parts: " + job.label + ": " + o.failure);
-            return false;
-        }
+    private void report(Batch.Item<Outcome> item, Outcome o, SegmentationOptions options, Report report)
+            throws IOException {
         Segmentation s = o.segmentation;
-        try {
-            if (report.verbose) {
-                out.println("  " + options.describe(s.resolution(), s.scale()));
-            }
-            if (report.verbose || report.profile) {
-                for (java.util.Map.Entry<String, Double> e : s.stageMillis().entrySet()) {
-                    out.printf(Locale.ROOT, "  %-24s %9.1f ms%n", e.getKey(), e.getValue());
-                }
-            }
-            ResultFiles.write(s, job.stem, job.imp.getWidth(), job.imp.getHeight(), report.outDir);
-            if (report.debug && o.feature != null) {
-                DebugPictures.write(o.feature, job.imp.getWidth(), job.imp.getHeight(),
-                        new File(report.outDir, job.stem + "-matches.png"),
-                        new File(report.outDir, job.stem + "-aligned.png"));
-            }
-        } catch (IOException e) {
-            err.println("rigid-parts: " + job.label + ": cannot write the results: " + e.getMessage() + ".");
-            return false;
+        if (report.verbose) {
+            out.println("  " + options.describe(s.resolution(), s.scale()));
         }
-        out.printf(Locale.ROOT, "%s: %d parts, %d joints%s, %d ms -> %s%n", job.label, s.parts().size(),
-                s.joints().size(), s.confidenceNote(), o.millis, new File(report.outDir, job.stem + "-*"));
-        return true;
+        if (report.verbose || report.profile) {
+            for (java.util.Map.Entry<String, Double> e : s.stageMillis().entrySet()) {
+                out.printf(Locale.ROOT, "  %-24s %9.1f ms%n", e.getKey(), e.getValue());
+            }
+        }
+        ResultFiles.write(s, item.stem, o.width, o.height, report.outDir);
+        if (report.debug && o.feature != null) {
+            DebugPictures.write(o.feature, o.width, o.height, new File(report.outDir, item.stem + "-matches.png"),
+                    new File(report.outDir, item.stem + "-aligned.png"));
+        }
+        out.printf(Locale.ROOT, "%s: %d parts, %d joints%s, %d ms -> %s%n", item.label, s.parts().size(),
+                s.joints().size(), s.confidenceNote(), o.millis, new File(report.outDir, item.stem + "-*"));
     }
 }

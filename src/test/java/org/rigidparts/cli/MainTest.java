@@ -1,6 +1,5 @@
 package org.rigidparts.cli;
 
-import org.rigidparts.core.Neighbourhoods;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
@@ -20,6 +19,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.rigidparts.TestFiles;
 import org.rigidparts.imagej.StackFiles;
+import org.rigidparts.io.CsvTables;
 
 class MainTest {
     @TempDir
@@ -48,12 +48,89 @@ class MainTest {
         for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png"}) {
             assertTrue(new File(dir, stem + suffix).isFile(), "missing " + stem + suffix);
         }
-        assertTrue(out().matches("(?s)sample puppet-arms-dense\\.tif: \\d+ parts, \\d+ joints, explained [\\d.]+%, \\d+ ms.*"), out());
+        // the sample is a committed case: its ten parts and nine joints, as its truth has them
+        String line = out().replace("\r", "").trim();
+        String expected = "sample puppet-arms-dense.tif: 10 parts, 9 joints, explained (9\\d\\.\\d)%, (\\d+) ms -> "
+                + java.util.regex.Pattern.quote(new File(dir, stem + "-*").getPath());
+        java.util.regex.Matcher m = java.util.regex.Pattern.compile(expected).matcher(line);
+        assertTrue(m.matches(), line);
+        assertEquals("", err(), "a single input prints nothing else");
+        List<String> parts = Files.readAllLines(new File(dir, stem + "-parts.csv").toPath());
+        assertEquals(CsvTables.PARTS_HEADER, parts.get(0));
+        assertEquals(11, parts.size(), parts.toString());
+        for (String row : parts.subList(1, parts.size())) {
+            assertTrue(row.endsWith(",no"), "stopped at the time limit: " + row);
+        }
         List<String> joints = Files.readAllLines(new File(dir, stem + "-joints.csv").toPath());
-        assertTrue(joints.get(0).startsWith("joint,part_a,part_b,x1,y1,x2,y2"));
+        assertEquals(CsvTables.JOINTS_HEADER, joints.get(0));
+        assertEquals(10, joints.size(), joints.toString());
+        // the label stack scored against the sample's truth, as evaluate --labels does
+        out.reset();
+        assertEquals(0, run("evaluate", "--labels", new File(dir, stem + "-labels.tif").getPath(),
+                new File(TestFiles.testData(), stem + ".tif").getPath()));
+        assertTrue(out().contains("right part count and accuracy >= 0.90: 1"), out());
         ImagePlus labels = StackFiles.open(new File(dir, stem + "-labels.tif"));
         assertEquals(2, labels.getStackSize());
         assertEquals(16, labels.getBitDepth());
+    }
+
+    @Test
+    void aFolderWithBadFilesWritesEveryGoodOnesResultsAndCountsTheRest() throws IOException {
+        File in = new File(tmp.toFile(), "in"), outDir = new File(tmp.toFile(), "out");
+        assertTrue(in.mkdirs());
+        Files.copy(new File(TestFiles.testData(), "chain2-traced.tif").toPath(), new File(in, "a.tif").toPath());
+        Files.write(new File(in, "b.tif").toPath(), "not an image".getBytes(StandardCharsets.UTF_8));
+        ByteProcessor one = new ByteProcessor(20, 20);
+        one.setValue(255);
+        one.fill();
+        StackFiles.save(new ImagePlus("c", one), new File(in, "c.tif"));
+        Files.copy(new File(TestFiles.testData(), "chain3-traced.tif").toPath(), new File(in, "d.tif").toPath());
+        String[] files = {new File(in, "a.tif").getPath(), new File(in, "b.tif").getPath(),
+            new File(in, "c.tif").getPath(), new File(in, "d.tif").getPath()};
+        PrintStream console = System.out;
+        try {
+            System.setOut(new PrintStream(new ByteArrayOutputStream(), true)); // ImageJ's own reader complaints
+            assertEquals(1, run(concat(new String[] {"segment", "--threads", "2", "--out", outDir.getPath()}, files)));
+        } finally {
+            System.setOut(console);
+        }
+        String[] printed = out().replace("\r", "").split("\n");
+        assertEquals(2, printed.length, out());
+        assertTrue(printed[0].startsWith(files[0] + ": 2 parts, 1 joints"), printed[0]);
+        assertTrue(printed[1].startsWith(files[3] + ": 3 parts, 2 joints"), printed[1]);
+        for (String stem : new String[] {"a", "d"}) {
+            for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png"}) {
+                assertTrue(new File(outDir, stem + suffix).isFile(), "missing " + stem + suffix);
+            }
+        }
+        List<String> lines = java.util.Arrays.asList(err().replace("\r", "").split("\n"));
+        assertEquals(4 + 3, lines.size(), err()); // four start lines, two failures and the count
+        assertTrue(lines.contains("rigid-parts: Cannot read " + files[1] + " as an image (a TIFF stack is expected)."),
+                err());
+        assertTrue(lines.contains("rigid-parts: " + files[2] + ": The image has 1 slice; exactly 2 (one per pose) "
+                + "are needed."), err());
+        assertEquals("rigid-parts: 2 of 4 inputs failed.", lines.get(lines.size() - 1));
+        assertFalse(err().contains("Exception"), err());
+    }
+
+    @Test
+    void aTimeLimitReturnsTheResultSoFarAndSaysSoEverywhere() throws IOException {
+        File dir = tmp.toFile();
+        File input = new File(TestFiles.testData(), "puppet-arms-traced.tif");
+        // a millisecond: passed before the first part is found, so only that part's search runs
+        assertEquals(0, run("segment", "--time-limit", "0.001", "--out", dir.getPath(), input.getPath()));
+        assertTrue(out().contains(", stopped at the time limit"), out());
+        List<String> parts = Files.readAllLines(new File(dir, "puppet-arms-traced-parts.csv").toPath());
+        assertTrue(parts.size() >= 2, parts.toString());
+        for (String row : parts.subList(1, parts.size())) {
+            assertTrue(row.endsWith(",yes"), row);
+        }
+        File csv = new File(dir, "scores.csv");
+        out.reset();
+        assertEquals(0, run("evaluate", "--time-limit", "0.001", "--csv", csv.getPath(), input.getPath()));
+        List<String> rows = Files.readAllLines(csv.toPath());
+        assertTrue(rows.get(0).endsWith(",stopped_at_time_limit"), rows.get(0));
+        assertTrue(rows.get(1).endsWith(",yes"), rows.get(1));
     }
 
     @Test
