@@ -19,9 +19,11 @@ import org.rigidparts.feature.FeaturePipeline;
 import org.rigidparts.feature.FeatureResult;
 import org.rigidparts.linear.LinearPipeline;
 import org.rigidparts.linear.LinearResult;
+import org.rigidparts.imagej.CaseFiles;
 import org.rigidparts.imagej.ImagePoints;
 import org.rigidparts.imagej.ResultFiles;
 import org.rigidparts.imagej.StackFiles;
+import org.rigidparts.io.FailureReport;
 
 /**
  * The GUI-free entry point for macros and scripts: segment an image with the
@@ -81,11 +83,68 @@ public final class RigidPartsMacro {
             show(imp, results, o);
             save(imp, results, o);
             return summary(imp, segmentations(results));
-        } catch (InputException e) {
-            // a message that stops the macro, as IJ.error does in the GUI
-            IJ.error("Rigid Parts", e.getMessage());
-            return "error: " + e.getMessage();
+        } catch (RuntimeException | OutOfMemoryError | StackOverflowError e) {
+            return "error: " + failed(imp, options, e);
         }
+    }
+
+    /**
+     * For a folder macro's {@code call()}: opens the stack at {@code path},
+     * segments it and, with {@code save_to} in the options, writes its files;
+     * shows nothing. Returns the summary, or "error: " and the sentence that
+     * says why (see {@link #failed}): a failing file, unreadable ones too,
+     * never stops the macro.
+     */
+    public static String segmentFile(String path, String options) {
+        ImagePlus imp = null;
+        try {
+            imp = StackFiles.open(new File(path));
+            PluginOptions o = PluginOptions.parse(options);
+            List<Object> results = analyse(imp, o, IjProgress.INSTANCE);
+            save(imp, results, o);
+            return summary(imp, segmentations(results));
+        } catch (RuntimeException | OutOfMemoryError | StackOverflowError e) {
+            File f = new File(path);
+            return "error: " + failed(f.getName(), imp != null ? fileStem(imp) : CaseFiles.stem(f), options, e);
+        }
+    }
+
+    static final String MEMORY_HINT = "give ImageJ more in Edit > Options > Memory & Threads";
+
+    /**
+     * Tells of a failure on one image in one sentence, which it returns. With
+     * {@code save_to} in the options (a folder macro) the sentence goes to the
+     * Log and into {@code <title>-error.txt} in that folder, and the macro goes
+     * on with its next image; otherwise it is an {@code IJ.error}. A bug's
+     * trace goes into that file, or into one in ImageJ's temporary folder.
+     */
+    static String failed(ImagePlus imp, String macroOptions, Throwable t) {
+        return imp == null ? failed("no image", "image", macroOptions, t)
+                : failed(imp.getTitle(), fileStem(imp), macroOptions, t);
+    }
+
+    /** As {@link #failed(ImagePlus, String, Throwable)}, for an image by its title and file stem. */
+    static String failed(String title, String stem, String macroOptions, Throwable t) {
+        FailureReport r = FailureReport.of(t);
+        String saveTo = PluginOptions.saveTo(macroOptions);
+        String sentence = r.sentence(MEMORY_HINT);
+        if (r.kind() == FailureReport.Kind.INTERNAL || !saveTo.isEmpty()) {
+            File dir = saveTo.isEmpty() ? new File(IJ.getDirectory("temp")) : new File(saveTo);
+            try {
+                File f = r.write(dir, stem, title, String.valueOf(macroOptions));
+                if (r.kind() == FailureReport.Kind.INTERNAL) {
+                    sentence += "; please report it with the image and " + f;
+                }
+            } catch (IOException e) {
+                sentence += " (" + FailureReport.file(dir, stem) + " could not be written: " + e.getMessage() + ")";
+            }
+        }
+        if (!saveTo.isEmpty()) {
+            IJ.log("Rigid Parts: " + title + ": " + sentence);
+        } else {
+            IJ.error("Rigid Parts", sentence);
+        }
+        return sentence;
     }
 
     /** Overlays on the image (the first result) and on a copy per further result; tables; log; label stacks. */
@@ -142,6 +201,8 @@ public final class RigidPartsMacro {
         }
         List<Segmentation> segs = segmentations(results);
         String base = fileStem(imp);
+        // a failure of an earlier run on this image would otherwise still count as one
+        FailureReport.file(dir, base).delete();
         for (Segmentation s : segs) {
             String stem = segs.size() > 1 ? base + "-" + s.method() : base;
             try {

@@ -17,7 +17,10 @@ public class SegmentRigidParts implements PlugIn {
     public void run(String arg) {
         ImagePlus imp = WindowManager.getCurrentImage();
         if (imp == null) {
-            fail("No image is open.");
+            IJ.error("Rigid Parts", "No image is open.");
+            if (Macro.getOptions() != null) {
+                Macro.abort();
+            }
             return;
         }
         try {
@@ -38,24 +41,17 @@ public class SegmentRigidParts implements PlugIn {
             RigidPartsMacro.save(pair, results, o);
             IJ.showProgress(1.0);
             IJ.showStatus("Rigid Parts: done");
-        } catch (InputException e) {
-            fail(e.getMessage());
         } catch (CancelledException e) {
             IJ.showProgress(1.0);
             IJ.showStatus("Rigid Parts: cancelled");
-        } catch (OutOfMemoryError e) {
-            fail("The image is too large for the memory ImageJ has; give it more in Edit > Options > Memory.");
-        } catch (RuntimeException e) {
-            // a bug of ours: say so in one line rather than show a stack trace
-            fail("Rigid Parts failed unexpectedly (" + e + "); please report it with the image.");
-        }
-    }
-
-    /** One sentence for the user; in a macro it also stops the macro. */
-    static void fail(String message) {
-        IJ.error("Rigid Parts", message);
-        if (Macro.getOptions() != null) {
-            Macro.abort();
+        } catch (RuntimeException | OutOfMemoryError | StackOverflowError e) {
+            IJ.showProgress(1.0);
+            String options = Macro.getOptions();
+            RigidPartsMacro.failed(imp, options, e);
+            // a folder macro (save_to) goes on with its next image; any other macro stops here
+            if (options != null && PluginOptions.saveTo(options).isEmpty()) {
+                Macro.abort();
+            }
         }
     }
 

@@ -2,9 +2,12 @@ package org.rigidparts.plugin;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import ij.ImagePlus;
+import ij.ImageStack;
+import ij.process.ByteProcessor;
 import java.io.ByteArrayOutputStream;
 import java.io.File;
 import java.io.PrintStream;
@@ -21,9 +24,10 @@ import org.rigidparts.imagej.StackFiles;
 
 /**
  * The folder macro of docs/batch.md, as committed in docs/macros, run over a
- * folder of two cases in a headless, patched ImageJ 1.x (as Fiji's
- * --headless runs macros): every stack gets its label stack, both tables and
- * its overlay picture through the command's save_to option.
+ * folder of two cases and two files that fail in a headless, patched ImageJ
+ * 1.x (as Fiji's --headless runs macros): every good stack gets its label
+ * stack, both tables and its overlay picture, every bad one a line and an
+ * error file, and the macro its last line.
  */
 class BatchMacroTest {
     @TempDir
@@ -43,13 +47,39 @@ class BatchMacroTest {
             Files.copy(new File(TestFiles.testData(), c + ".tif").toPath(), in.resolve(c + ".tif"),
                     StandardCopyOption.REPLACE_EXISTING);
         }
+        // two files that fail, one between the good ones and one after them: neither stops the macro
+        Files.write(in.resolve("notes.tif"), "not an image".getBytes(StandardCharsets.UTF_8));
+        ImageStack one = new ImageStack(30, 30);
+        one.addSlice(new ByteProcessor(30, 30));
+        StackFiles.save(new ImagePlus("one", one), in.resolve("one.tif").toFile());
         LegacyEnvironment ij1 = new LegacyEnvironment(null, true);
         ij1.disableIJ1PluginDirs();
         ij1.addPluginClasspath(new File("target/classes"));
-        ij1.runMacro(macro, in + " " + out);
+        PrintStream console = System.out;
+        ByteArrayOutputStream log = new ByteArrayOutputStream();
+        try {
+            System.setOut(new PrintStream(log, true, "UTF-8")); // a headless ImageJ's Log
+            ij1.runMacro(macro, in + " " + out);
+        } finally {
+            System.setOut(console);
+        }
+        List<String> printed = java.util.Arrays.asList(new String(log.toByteArray(), StandardCharsets.UTF_8)
+                .replace("\r", "").split("\n"));
+        assertEquals("4 stacks, 2 failed", printed.get(printed.size() - 1), printed.toString());
+        assertTrue(printed.contains("[3] notes.tif: error: Cannot read " + in.resolve("notes.tif")
+                + " as an image (a TIFF stack is expected)."), printed.toString());
+        assertTrue(printed.contains("[4] one.tif: error: The image has 1 slice; exactly 2 (one per pose) are needed."),
+                printed.toString());
+        for (String bad : new String[] {"notes", "one"}) {
+            assertTrue(Files.isRegularFile(out.resolve(bad + "-error.txt")), bad + ": no error file");
+            assertFalse(Files.exists(out.resolve(bad + "-parts.csv")), bad);
+        }
 
         int[] parts = {2, 3};
         for (int k = 0; k < cases.length; k++) {
+            assertTrue(printed.get(k).startsWith("[" + (k + 1) + "] " + cases[k] + ".tif: Rigid Parts (feature) on "),
+                    printed.get(k));
+            assertFalse(Files.exists(out.resolve(cases[k] + "-error.txt")), cases[k]);
             assertTrue(Files.isRegularFile(out.resolve(cases[k] + "-overlay.png")), cases[k] + ": no overlay picture");
             ImagePlus labels = StackFiles.open(out.resolve(cases[k] + "-labels.tif").toFile());
             assertEquals(2, labels.getStackSize(), cases[k]);

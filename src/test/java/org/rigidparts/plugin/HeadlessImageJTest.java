@@ -1,8 +1,11 @@
 package org.rigidparts.plugin;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.io.ByteArrayOutputStream;
+import java.io.PrintStream;
 import java.io.File;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -18,11 +21,25 @@ class HeadlessImageJTest {
     @TempDir
     Path tmp;
 
+    /** What the run printed on the console, out and err together: the Log and any error when headless. */
+    private String printed;
+
     private List<String> runMacro(String macro, String arg) throws Exception {
         LegacyEnvironment ij1 = new LegacyEnvironment(null, true);
         ij1.disableIJ1PluginDirs();
         ij1.addPluginClasspath(new File("target/classes"));
-        ij1.runMacro(macro, arg);
+        PrintStream out = System.out, err = System.err;
+        ByteArrayOutputStream console = new ByteArrayOutputStream();
+        try {
+            PrintStream both = new PrintStream(console, true, "UTF-8");
+            System.setOut(both);
+            System.setErr(both);
+            ij1.runMacro(macro, arg);
+        } finally {
+            System.setOut(out);
+            System.setErr(err);
+        }
+        printed = new String(console.toByteArray(), StandardCharsets.UTF_8);
         return Files.readAllLines(tmp.resolve("out.txt"), StandardCharsets.UTF_8);
     }
 
@@ -39,6 +56,9 @@ class HeadlessImageJTest {
         // linear on the 3-part chain: 3 parts and 2 joints in each of the 2 slices
         assertEquals("10", lines.get(0));
         assertEquals("2", lines.get(1));
+        // the Log's summary, and nothing else: no error, no warning, no trace
+        assertEquals("Rigid Parts (linear) on chain3-dense.tif: 3 parts, 2 joints, resolution 1.00 px",
+                printed.replace("\r", "").trim());
     }
 
     @Test
@@ -51,5 +71,9 @@ class HeadlessImageJTest {
                 "File.saveString('after', getArgument());");
         List<String> lines = runMacro(macro.replace('\'', '"'), out);
         assertEquals("before", lines.get(0), "the macro went on after the error");
+        String sentence = "The image has 1 slice; exactly 2 (one per pose) are needed.";
+        assertTrue(printed.contains(sentence), printed);
+        assertEquals(printed.indexOf(sentence), printed.lastIndexOf(sentence), "said more than once: " + printed);
+        assertFalse(printed.contains("Exception") || printed.contains("\tat "), printed);
     }
 }
