@@ -1,7 +1,9 @@
 package org.rigidparts.cli;
 
 import java.io.PrintStream;
+import java.util.Arrays;
 import org.rigidparts.core.InputException;
+import org.rigidparts.io.FailureReport;
 
 /** The runnable jar: {@code java -jar rigid-parts-cli.jar COMMAND ...}. */
 public final class Main {
@@ -30,9 +32,15 @@ public final class Main {
             "  generate  remake the test data with ground truth  [--out DIR] (default: test-data)",
             "  study     the feature method's parameter study (thesis Table 4.1, 4.4.1) as Markdown",
             "            [--out FILE] [--thesis-data DIR] [CASE_FOLDER] (defaults: ../shared/thesis-data, test-data)",
+            "  fuzz      random valid and hostile stacks through both methods; counts crashes and hangs",
+            "            [--cases N] [--first K] [--seed S] [--time-limit S] [--method feature|linear|both]",
+            "            [--threads N] [--out DIR] [--verbose]  (defaults: 300 stacks, seed 1, 10 s per run;",
+            "            a failing stack is saved into DIR, default rigid-parts-fuzz; exit 1 if any failed)",
             "",
             OptionFlags.HELP,
             "",
+            "A file that fails gets one line and the others go on; a bug also leaves its trace in",
+            "<stem>-error.txt (in DIR, or beside the --csv of evaluate), on the error stream with --verbose.",
             "Exit status: 0 on success, 1 when an input could not be processed, 2 on wrong usage.");
 
     private Main() {
@@ -59,6 +67,8 @@ public final class Main {
                     return new GenerateCommand(out, err).run(args);
                 case "study":
                     return new StudyCommand(out, err).run(args);
+                case "fuzz":
+                    return new FuzzCommand(out, err).run(args);
                 default:
                     err.println("rigid-parts: unknown command \"" + args[0] + "\"; see --help.");
                     return 2;
@@ -68,6 +78,13 @@ public final class Main {
             return 2;
         } catch (InputException e) {
             err.println("rigid-parts: " + e.getMessage());
+            return 1;
+        } catch (RuntimeException | OutOfMemoryError | StackOverflowError e) {
+            // outside the per-input batches: still one line, and the trace only when asked for
+            err.println("rigid-parts: " + FailureReport.of(e).sentence(Batch.MEMORY_HINT));
+            if (Arrays.asList(args).contains("--verbose")) {
+                err.print(FailureReport.of(e).trace());
+            }
             return 1;
         }
     }
