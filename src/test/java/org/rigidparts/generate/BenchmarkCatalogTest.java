@@ -15,8 +15,8 @@ class BenchmarkCatalogTest {
     private final List<CaseSpec> cases = BenchmarkCatalog.cases();
 
     @Test
-    void atLeastSixtyPairsOfSevenObjectsInEveryTierAndSampling() {
-        assertTrue(cases.size() >= 60, "pairs: " + cases.size());
+    void ninetyPairsOfSevenObjectsFifteenInEveryTierAndSampling() {
+        assertEquals(90, cases.size(), "pairs");
         Set<String> objects = new HashSet<>();
         Map<String, Integer> cells = new HashMap<>();
         for (CaseSpec c : cases) {
@@ -27,6 +27,10 @@ class BenchmarkCatalogTest {
         assertEquals(new HashSet<>(java.util.Arrays.asList("puppet", "chain2", "chain3", "chain4", "star",
                 "scissors", "animal")), objects);
         assertEquals(BenchmarkCatalog.Tier.values().length * Sampling.values().length, cells.size(), cells.toString());
+        // the puppet has three pairs per tier, each other object two, each drawn dense and traced
+        for (int n : cells.values()) {
+            assertEquals(3 + 6 * 2, n, cells.toString());
+        }
     }
 
     @Test

@@ -9,6 +9,7 @@ import java.util.Arrays;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.CsvSource;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.rigidparts.Method;
 import org.rigidparts.RigidParts;
@@ -40,15 +41,42 @@ class ThesisDataTest {
         assertEquals(14, linearStacks().count());
     }
 
+    /**
+     * A smoke test: most of these stacks come with no part count (the thesis
+     * reports counts at hand-tuned thresholds only, Table 3.1), so it checks
+     * only that every stack loads and gives a well-formed segmentation.
+     */
     // without ../shared the source is empty; thesisDataIsPresentOrSkipped says why
     @ParameterizedTest(name = "{0}", allowZeroInvocations = true)
     @MethodSource("linearStacks")
-    void linearStackLoadsAndRuns(File f) {
+    void smokeTestEveryLinearStackGivesAWellFormedSegmentation(File f) {
         PointSet[] p = ImagePoints.fromStack(StackFiles.open(f));
         assertTrue(p[0].size() >= 20 && p[1].size() >= 20, f + ": " + p[0].size() + " / " + p[1].size());
         Segmentation s = RigidParts.segment(p[0], p[1], Method.LINEAR, SegmentationOptions.defaults());
         assertTrue(s.parts().size() >= 1);
         assertEquals(p[0].size(), s.labels(1).length);
+        assertEquals(p[1].size(), s.labels(2).length);
+        for (int pose = 1; pose <= 2; pose++) {
+            for (int l : s.labels(pose)) {
+                assertTrue(l == 0 || s.part(l) != null, f + ": label " + l + " of no part");
+            }
+        }
+        for (org.rigidparts.core.Joint j : s.joints()) {
+            assertTrue(s.part(j.partA()) != null && s.part(j.partB()) != null && j.partA() != j.partB(),
+                    f + ": joint " + j.id() + " links " + j.partA() + " and " + j.partB());
+        }
+    }
+
+    /** The stacks whose part count their names tell and the linear method gets right. */
+    @ParameterizedTest(name = "{0}")
+    @CsvSource({"2Parts_noNoise.tif, 2, 1", "rigid_1.tif, 1, 0"})
+    void stacksNamedForTheirPartsGiveThatMany(String name, int parts, int joints) {
+        File f = new File(TestFiles.thesisData(), "linear/" + name);
+        assumeTrue(f.isFile(), "thesis data not found at " + f.getAbsolutePath() + "; skipping");
+        PointSet[] p = ImagePoints.fromStack(StackFiles.open(f));
+        Segmentation s = RigidParts.segment(p[0], p[1], Method.LINEAR, SegmentationOptions.defaults());
+        assertEquals(parts, s.parts().size(), name);
+        assertEquals(joints, s.joints().size(), name);
     }
 
     @Test

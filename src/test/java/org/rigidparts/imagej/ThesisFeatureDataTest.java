@@ -45,11 +45,18 @@ class ThesisFeatureDataTest {
         }
     }
 
+    /**
+     * The same puppet traced without joint circles, and as one continuous
+     * hull with feet (thesis 4.2.2): the same nine rigid parts and eight
+     * joints.
+     */
     @ParameterizedTest
     @ValueSource(strings = {"ArticulatedBody.tif", "ArticulatedObject.tif"})
-    void otherThesisStacksRun(String name) {
+    void theOtherTracingsOfThePuppetGiveItsNinePartsAndEightJoints(String name) {
         PointSet[] p = load(name);
         Segmentation s = RigidParts.segment(p[0], p[1], Method.FEATURE, SegmentationOptions.defaults());
-        assertTrue(s.parts().size() >= 1);
+        assertEquals(9, s.parts().size(), name);
+        assertEquals(8, s.joints().size(), name);
+        assertTrue(s.reliable(), name + s.confidenceNote());
     }
 }
