@@ -62,16 +62,21 @@ final class Batch {
         }
     }
 
+    /** What to do with each input's result, in input order, as soon as it and those before it are done. */
+    interface Report<T> {
+        void accept(Item<T> item, T result) throws Exception;
+    }
+
     /**
-     * Runs every item on {@code threads} threads. With more than one item, a
-     * line on the error stream says when each starts, so a slow input shows
-     * as the one still running. Returns each item's result in input order,
-     * null where it failed (its line already printed).
+     * Runs every item on {@code threads} threads and hands each result to
+     * {@code report} in input order; an item that fails, or whose report
+     * fails, gets its line instead. With more than one item, a line on the
+     * error stream says when each starts, so a slow input shows as the one
+     * still running.
      */
-    <T> List<T> run(List<Item<T>> items, int threads) {
+    <T> void run(List<Item<T>> items, int threads, Report<T> report) {
         ExecutorService pool = Executors.newFixedThreadPool(Math.max(1, Math.min(threads, items.size())));
         AtomicInteger started = new AtomicInteger();
-        List<T> out = new ArrayList<>();
         try {
             List<Future<T>> pending = new ArrayList<>();
             for (Item<T> item : items) {
@@ -84,12 +89,20 @@ final class Batch {
                 }));
             }
             for (int k = 0; k < items.size(); k++) {
-                out.add(await(items.get(k), pending.get(k)));
+                Item<T> item = items.get(k);
+                T result = await(item, pending.get(k));
+                pending.set(k, null); // its result is reported: let it go
+                if (result != null) {
+                    try {
+                        report.accept(item, result);
+                    } catch (Exception | OutOfMemoryError | StackOverflowError e) {
+                        fail(item.label, item.stem, e);
+                    }
+                }
             }
         } finally {
             pool.shutdownNow();
         }
-        return out;
     }
 
     private <T> T await(Item<T> item, Future<T> f) {
@@ -126,12 +139,6 @@ final class Batch {
         if (verbose && r.kind() != FailureReport.Kind.INPUT) {
             err.print(r.trace());
         }
-    }
-
-    /** Counts a failure reported by the caller itself, in its own words. */
-    void failed(String line) {
-        failed++;
-        err.println(line);
     }
 
     int failures() {

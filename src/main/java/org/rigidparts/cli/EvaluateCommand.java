@@ -59,11 +59,7 @@ final class EvaluateCommand extends Command {
                 }));
             }
             // scores keep the input order, so the output does not depend on the threads
-            for (Score sc : batch.run(items, threads(a))) {
-                if (sc != null) {
-                    scores.add(sc);
-                }
-            }
+            batch.run(items, threads(a), (item, score) -> scores.add(score));
             inputs = items.size();
         }
         if (scores.isEmpty()) {

@@ -11,6 +11,7 @@ import java.util.List;
 import java.util.Locale;
 import org.rigidparts.Method;
 import org.rigidparts.RigidParts;
+import org.rigidparts.core.InputException;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.Segmentation;
@@ -37,41 +38,28 @@ final class SegmentCommand extends Command {
         Args a = Args.parse(argv, 1, OptionFlags.with("method", "out", "threads"),
                 new HashSet<>(Arrays.asList("verbose", "debug", "profile")));
         Method method = Method.parse(a.get("method", "feature"));
-        SegmentationOptions options = OptionFlags.parse(a);
-        if (!a.options.containsKey("time-limit")) {
-            options = options.toBuilder().timeLimitSeconds(SegmentationOptions.BATCH_TIME_LIMIT).build();
-        }
+        SegmentationOptions parsed = OptionFlags.parse(a);
+        SegmentationOptions options = a.options.containsKey("time-limit") ? parsed
+                : parsed.toBuilder().timeLimitSeconds(SegmentationOptions.BATCH_TIME_LIMIT).build();
         File outDir = new File(a.get("out", "rigid-parts-out"));
         int threads = EvaluateCommand.threads(a);
         List<String> inputs = a.positional;
+        boolean debug = a.has("debug");
         // a single stack gets the threads for its own runs from RANSAC's runners-up instead
         SegmentationOptions perJob = inputs.size() <= 1 ? options.toBuilder().threads(threads).build() : options;
         Batch batch = new Batch(err, a.has("verbose"), outDir, String.join(" ", argv));
         List<Batch.Item<Outcome>> items = new ArrayList<>();
         if (inputs.isEmpty()) {
             items.add(new Batch.Item<>("sample " + SAMPLE_NAME + ".tif", SAMPLE_NAME,
-                    () -> segment(Batch.read(Sample::open), method, perJob)));
+                    () -> segment(Batch.read(Sample::open), method, perJob, debug)));
         }
         for (String path : inputs) {
             File f = new File(path);
             items.add(new Batch.Item<>(path, CaseFiles.stem(f),
-                    () -> segment(Batch.read(() -> StackFiles.open(f)), method, perJob)));
+                    () -> segment(Batch.read(() -> StackFiles.open(f)), method, perJob, debug)));
         }
-        Report report = new Report(a.has("verbose"), a.has("profile"), a.has("debug"), outDir);
-        List<Outcome> outcomes = batch.run(items, threads);
-        for (int k = 0; k < items.size(); k++) {
-            Batch.Item<Outcome> item = items.get(k);
-            if (outcomes.get(k) == null) {
-                continue; // reported by the batch
-            }
-            try {
-                report(item, outcomes.get(k), options, report);
-            } catch (IOException e) {
-                batch.failed("rigid-parts: " + item.label + ": cannot write the results: " + e.getMessage() + ".");
-            } catch (RuntimeException | OutOfMemoryError e) {
-                batch.fail(item.label, item.stem, e);
-            }
-        }
+        Report report = new Report(a.has("verbose"), a.has("profile"), debug, outDir);
+        batch.run(items, threads, (item, outcome) -> report(item, outcome, options, report));
         return batch.finish(items.size());
     }
 
@@ -107,7 +95,8 @@ final class SegmentCommand extends Command {
         }
     }
 
-    private static Outcome segment(ImagePlus imp, Method method, SegmentationOptions options) {
+    /** @param debug whether to keep what the feature method saw, for its debug pictures */
+    private static Outcome segment(ImagePlus imp, Method method, SegmentationOptions options, boolean debug) {
         long t0 = System.nanoTime();
         PointSet[] poses = ImagePoints.fromStack(imp);
         FeatureResult feature = null;
@@ -118,11 +107,12 @@ final class SegmentCommand extends Command {
         } else {
             s = RigidParts.segment(poses[0], poses[1], method, options);
         }
-        return new Outcome(s, feature, imp.getWidth(), imp.getHeight(), (System.nanoTime() - t0) / 1_000_000);
+        return new Outcome(s, debug ? feature : null, imp.getWidth(), imp.getHeight(),
+                (System.nanoTime() - t0) / 1_000_000);
     }
 
-    private void report(Batch.Item<Outcome> item, Outcome o, SegmentationOptions options, Report report)
-            throws IOException {
+    /** Writes one input's files and prints its line; a file that cannot be written is that input's failure. */
+    private void report(Batch.Item<Outcome> item, Outcome o, SegmentationOptions options, Report report) {
         Segmentation s = o.segmentation;
         if (report.verbose) {
             out.println("  " + options.describe(s.resolution(), s.scale()));
@@ -132,10 +122,14 @@ final class SegmentCommand extends Command {
                 out.printf(Locale.ROOT, "  %-24s %9.1f ms%n", e.getKey(), e.getValue());
             }
         }
-        ResultFiles.write(s, item.stem, o.width, o.height, report.outDir);
-        if (report.debug && o.feature != null) {
-            DebugPictures.write(o.feature, o.width, o.height, new File(report.outDir, item.stem + "-matches.png"),
-                    new File(report.outDir, item.stem + "-aligned.png"));
+        try {
+            ResultFiles.write(s, item.stem, o.width, o.height, report.outDir);
+            if (report.debug && o.feature != null) {
+                DebugPictures.write(o.feature, o.width, o.height, new File(report.outDir, item.stem + "-matches.png"),
+                        new File(report.outDir, item.stem + "-aligned.png"));
+            }
+        } catch (IOException e) {
+            throw new InputException("Cannot write the results into " + report.outDir + ": " + e.getMessage() + ".");
         }
         out.printf(Locale.ROOT, "%s: %d parts, %d joints%s, %d ms -> %s%n", item.label, s.parts().size(),
                 s.joints().size(), s.confidenceNote(), o.millis, new File(report.outDir, item.stem + "-*"));

@@ -401,7 +401,7 @@ public final class FeaturePipeline {
         if (threads <= 1) {
             for (int v = 1; v <= n; v++) {
                 out[v - 1] = alternative(g, o1, o2, d1, d2, options, r, scale, timer, shared, v);
-                // null also when the time is up: the runners-up left end there
+                // null too once the time is up: no later runner-up runs then
                 if (out[v - 1] == null) {
                     break;
                 }

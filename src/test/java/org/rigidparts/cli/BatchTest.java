@@ -2,7 +2,7 @@ package org.rigidparts.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
-import static org.junit.jupiter.api.Assertions.assertNull;
+import static org.junit.jupiter.api.Assertions.fail;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.ByteArrayOutputStream;
@@ -40,9 +40,10 @@ class BatchTest {
                     throw new ArrayIndexOutOfBoundsException("Index -1 out of bounds for length 1");
                 }),
                 new Batch.Item<>("d.tif", "d", () -> "D"));
-        List<String> results = batch.run(items, 2);
+        List<String> reported = new java.util.ArrayList<>();
+        batch.run(items, 2, (item, result) -> reported.add(item.stem + "=" + result));
 
-        assertEquals(Arrays.asList("A", null, null, "D"), results);
+        assertEquals(Arrays.asList("a=A", "d=D"), reported);
         assertEquals(1, batch.finish(items.size()));
         String[] lines = err().split("\n");
         List<String> failures = Arrays.asList(lines).subList(4, lines.length); // after the four start lines
@@ -66,11 +67,27 @@ class BatchTest {
     @Test
     void verboseAlsoPrintsABugsTrace() {
         Batch batch = new Batch(new PrintStream(err, true), true, tmp.toFile(), "segment x");
-        assertNull(batch.run(Arrays.asList(new Batch.Item<String>("x.tif", "x", () -> {
+        batch.run(Arrays.asList(new Batch.Item<String>("x.tif", "x", () -> {
             throw new IllegalStateException("boom");
-        })), 1).get(0));
+        })), 1, (item, result) -> fail("a failed input has no result to report"));
         assertEquals(1, batch.finish(1));
         assertTrue(err().contains("\tat org.rigidparts.cli.BatchTest"), err());
         assertFalse(err().contains("inputs failed"), "one input needs no count: " + err());
+    }
+
+    @Test
+    void aResultThatCannotBeReportedIsThatInputsFailureAlone() {
+        Batch batch = new Batch(new PrintStream(err, true), false, tmp.toFile(), "segment p q");
+        List<String> reported = new java.util.ArrayList<>();
+        batch.run(Arrays.asList(new Batch.Item<>("p.tif", "p", () -> "P"), new Batch.Item<>("q.tif", "q", () -> "Q")),
+                1, (item, result) -> {
+                    if (item.stem.equals("p")) {
+                        throw new InputException("Cannot write the results into out: disk full.");
+                    }
+                    reported.add(result);
+                });
+        assertEquals(Arrays.asList("Q"), reported);
+        assertEquals(1, batch.failures());
+        assertTrue(err().contains("rigid-parts: p.tif: Cannot write the results into out: disk full.\n"), err());
     }
 }
