@@ -1,6 +1,8 @@
 // Segment every two-slice stack of a folder; save each one's label stack, tables and overlay picture.
 // Arguments: the input and the output folder, separated by a space (paths without spaces).
 // A stack that fails gets its line below and <name>-error.txt in the output folder; the others go on.
+// Plain ImageJ's -batch mode finds the classes of a plugin jar only once its commands are loaded.
+List.setCommands;
 args = split(getArgument(), " ");
 input = args[0]; output = args[1];
 setBatchMode(true);

@@ -92,8 +92,8 @@ public final class RigidPartsMacro {
      * For a folder macro's {@code call()}: opens the stack at {@code path},
      * segments it and, with {@code save_to} in the options, writes its files;
      * shows nothing. Returns the summary, or "error: " and the sentence that
-     * says why (see {@link #failed}): a failing file, unreadable ones too,
-     * never stops the macro.
+     * says why (see {@link #recorded}), which the macro prints: a failing
+     * file, unreadable ones too, never stops the macro.
      */
     public static String segmentFile(String path, String options) {
         ImagePlus imp = null;
@@ -105,26 +105,35 @@ public final class RigidPartsMacro {
             return summary(imp, segmentations(results));
         } catch (RuntimeException | OutOfMemoryError | StackOverflowError e) {
             File f = new File(path);
-            return "error: " + failed(f.getName(), imp != null ? fileStem(imp) : CaseFiles.stem(f), options, e);
+            return "error: " + recorded(f.getName(), imp != null ? fileStem(imp) : CaseFiles.stem(f), options, e);
         }
     }
 
     static final String MEMORY_HINT = "give ImageJ more in Edit > Options > Memory & Threads";
 
     /**
-     * Tells of a failure on one image in one sentence, which it returns. With
-     * {@code save_to} in the options (a folder macro) the sentence goes to the
-     * Log and into {@code <title>-error.txt} in that folder, and the macro goes
-     * on with its next image; otherwise it is an {@code IJ.error}. A bug's
-     * trace goes into that file, or into one in ImageJ's temporary folder.
+     * A failure on one image, told in one sentence, which it returns: with
+     * {@code save_to} in the options (a folder macro) in the Log, so that the
+     * macro goes on with its next image, otherwise as an {@code IJ.error}.
      */
     static String failed(ImagePlus imp, String macroOptions, Throwable t) {
-        return imp == null ? failed("no image", "image", macroOptions, t)
-                : failed(imp.getTitle(), fileStem(imp), macroOptions, t);
+        String title = imp == null ? "no image" : imp.getTitle();
+        String sentence = recorded(title, imp == null ? "image" : fileStem(imp), macroOptions, t);
+        if (!PluginOptions.saveTo(macroOptions).isEmpty()) {
+            IJ.log("Rigid Parts: " + title + ": " + sentence);
+        } else {
+            IJ.error("Rigid Parts", sentence);
+        }
+        return sentence;
     }
 
-    /** As {@link #failed(ImagePlus, String, Throwable)}, for an image by its title and file stem. */
-    static String failed(String title, String stem, String macroOptions, Throwable t) {
+    /**
+     * The sentence for a failure on one image. With {@code save_to} in the
+     * options it also goes into {@code <stem>-error.txt} in that folder; a
+     * bug's trace goes into that file, or without save_to into one in
+     * ImageJ's temporary folder, which the sentence names.
+     */
+    static String recorded(String title, String stem, String macroOptions, Throwable t) {
         FailureReport r = FailureReport.of(t);
         String saveTo = PluginOptions.saveTo(macroOptions);
         String sentence = r.sentence(MEMORY_HINT);
@@ -138,11 +147,6 @@ public final class RigidPartsMacro {
             } catch (IOException e) {
                 sentence += " (" + FailureReport.file(dir, stem) + " could not be written: " + e.getMessage() + ")";
             }
-        }
-        if (!saveTo.isEmpty()) {
-            IJ.log("Rigid Parts: " + title + ": " + sentence);
-        } else {
-            IJ.error("Rigid Parts", sentence);
         }
         return sentence;
     }
