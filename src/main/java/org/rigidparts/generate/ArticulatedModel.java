@@ -5,7 +5,7 @@ import java.util.Collections;
 import java.util.List;
 
 /**
- * A tree of rigid parts joined by ball-joint discs, posed by forward
+ * A tree of rigid parts, each a union of filled shapes, joined by ball-joint discs, posed by forward
  * kinematics. Each non-root part hangs from a joint fixed in its parent's
  * frame; its own frame has the origin at that joint and its x axis along the
  * bone at the rest angle.
@@ -19,13 +19,13 @@ public final class ArticulatedModel {
         final double jointY;
         final double restAngle;
         final double discRadius;
-        final List<Ellipse> shapes;
+        final List<PartShape> shapes;
         /** Range of the joint angle, degrees from rest, that keeps the object plausible. */
         double minDegrees = -100;
         double maxDegrees = 100;
 
         PartSpec(String name, int parent, double jointX, double jointY, double restAngle, double discRadius,
-                List<Ellipse> shapes) {
+                List<PartShape> shapes) {
             this.name = name;
             this.parent = parent;
             this.jointX = jointX;
@@ -72,8 +72,8 @@ public final class ArticulatedModel {
     public ArticulatedModel scaled(double s) {
         List<PartSpec> out = new ArrayList<>();
         for (PartSpec p : parts) {
-            List<Ellipse> shapes = new ArrayList<>();
-            for (Ellipse e : p.shapes) {
+            List<PartShape> shapes = new ArrayList<>();
+            for (PartShape e : p.shapes) {
                 shapes.add(e.scaled(s));
             }
             PartSpec q = new PartSpec(p.name, p.parent, p.jointX * s, p.jointY * s, p.restAngle, p.discRadius * s,
@@ -95,7 +95,7 @@ public final class ArticulatedModel {
         }
 
         /** Adds the root part; returns its index. */
-        public int root(String partName, Ellipse... shapes) {
+        public int root(String partName, PartShape... shapes) {
             if (!parts.isEmpty()) {
                 throw new IllegalStateException("the root must be the first part");
             }
@@ -108,7 +108,7 @@ public final class ArticulatedModel {
          * its bone at {@code restDegrees} from the parent's x axis.
          */
         public int child(String partName, int parent, double jx, double jy, double restDegrees, double discRadius,
-                Ellipse... shapes) {
+                PartShape... shapes) {
             if (parent < 0 || parent >= parts.size()) {
                 throw new IllegalArgumentException("unknown parent " + parent);
             }

@@ -1,7 +1,7 @@
 package org.rigidparts.generate;
 
 /** A filled ellipse in a part's own frame: centre, semi-axes and tilt (radians). */
-public final class Ellipse {
+public final class Ellipse implements PartShape {
     final double cx;
     final double cy;
     final double a;
@@ -20,7 +20,35 @@ public final class Ellipse {
         return new Ellipse(cx, cy, r, r, 0);
     }
 
-    Ellipse scaled(double s) {
+    @Override
+    public Ellipse scaled(double s) {
         return new Ellipse(cx * s, cy * s, a * s, b * s, tilt);
+    }
+
+    @Override
+    public double reach() {
+        return Math.hypot(cx, cy) + Math.max(a, b);
+    }
+
+    @Override
+    public void paint(int[] owner, int width, int height, int label, double[] frame) {
+        double c = frame[0], s = frame[1];
+        double ex = c * cx - s * cy + frame[2];
+        double ey = s * cx + c * cy + frame[3];
+        double ang = frame[4] + tilt;
+        double ca = StrictMath.cos(ang), sa = StrictMath.sin(ang);
+        double r = Math.max(a, b);
+        int x0 = Math.max(0, (int) Math.floor(ex - r)), x1 = Math.min(width - 1, (int) Math.ceil(ex + r));
+        int y0 = Math.max(0, (int) Math.floor(ey - r)), y1 = Math.min(height - 1, (int) Math.ceil(ey + r));
+        for (int y = y0; y <= y1; y++) {
+            for (int x = x0; x <= x1; x++) {
+                double dx = x - ex, dy = y - ey;
+                double u = (ca * dx + sa * dy) / a;
+                double v = (-sa * dx + ca * dy) / b;
+                if (u * u + v * v <= 1.0) {
+                    owner[y * width + x] = label;
+                }
+            }
+        }
     }
 }

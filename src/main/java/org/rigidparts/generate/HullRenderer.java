@@ -4,7 +4,8 @@ import java.util.Random;
 import org.rigidparts.core.IntList;
 
 /**
- * Draws a posed model as a filled silhouette, then samples its hull: every
+ * Draws a posed model as a filled silhouette (each part's shapes, see
+ * PartShape), then samples its hull: every
  * boundary pixel (dense) or points at random 7-10 px steps along the
  * marching-squares contour (traced). Uses StrictMath so the same seed draws
  * the same pixels on every JVM.
@@ -29,36 +30,15 @@ public final class HullRenderer {
         for (int i = 0; i < model.partCount(); i++) {
             ArticulatedModel.PartSpec p = model.parts().get(i);
             if (p.parent >= 0 && p.discRadius > 0) {
-                fill(owner, i + 1, f[i], Ellipse.circle(0, 0, p.discRadius));
+                Ellipse.circle(0, 0, p.discRadius).paint(owner, width, height, i + 1, f[i]);
             }
         }
         for (int i = 0; i < model.partCount(); i++) {
-            for (Ellipse e : model.parts().get(i).shapes) {
-                fill(owner, i + 1, f[i], e);
+            for (PartShape e : model.parts().get(i).shapes) {
+                e.paint(owner, width, height, i + 1, f[i]);
             }
         }
         return owner;
-    }
-
-    private void fill(int[] owner, int label, double[] frame, Ellipse e) {
-        double c = frame[0], s = frame[1];
-        double ex = c * e.cx - s * e.cy + frame[2];
-        double ey = s * e.cx + c * e.cy + frame[3];
-        double ang = frame[4] + e.tilt;
-        double ca = StrictMath.cos(ang), sa = StrictMath.sin(ang);
-        double r = Math.max(e.a, e.b);
-        int x0 = Math.max(0, (int) Math.floor(ex - r)), x1 = Math.min(width - 1, (int) Math.ceil(ex + r));
-        int y0 = Math.max(0, (int) Math.floor(ey - r)), y1 = Math.min(height - 1, (int) Math.ceil(ey + r));
-        for (int y = y0; y <= y1; y++) {
-            for (int x = x0; x <= x1; x++) {
-                double dx = x - ex, dy = y - ey;
-                double u = (ca * dx + sa * dy) / e.a;
-                double v = (-sa * dx + ca * dy) / e.b;
-                if (u * u + v * v <= 1.0) {
-                    owner[y * width + x] = label;
-                }
-            }
-        }
     }
 
     /** World positions of the joints as {x, y, discRadius, childPart}. */

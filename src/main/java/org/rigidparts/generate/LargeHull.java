@@ -61,8 +61,11 @@ public final class LargeHull {
             if (p.parent >= 0 && p.discRadius > 0) {
                 shape[k++] = world(f[i], Ellipse.circle(0, 0, p.discRadius), i + 1, 0);
             }
-            for (Ellipse e : p.shapes) {
-                shape[k++] = world(f[i], e, i + 1, 1);
+            for (PartShape e : p.shapes) {
+                if (!(e instanceof Ellipse)) {
+                    throw new IllegalArgumentException("large hulls are drawn of ellipses only: " + model.name());
+                }
+                shape[k++] = world(f[i], (Ellipse) e, i + 1, 1);
             }
         }
         long[] keys = new long[1 << 12];

@@ -62,8 +62,8 @@ public final class RandomModels {
         for (int i = 0; i < n; i++) {
             ArticulatedModel.PartSpec p = model.parts().get(i);
             double own = p.discRadius;
-            for (Ellipse e : p.shapes) {
-                own = Math.max(own, Math.hypot(e.cx, e.cy) + Math.max(e.a, e.b));
+            for (PartShape e : p.shapes) {
+                own = Math.max(own, e.reach());
             }
             joint[i] = p.parent < 0 ? 0 : joint[p.parent] + Math.hypot(p.jointX, p.jointY);
             most = Math.max(most, joint[i] + own);
