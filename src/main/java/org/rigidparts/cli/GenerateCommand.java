@@ -12,12 +12,15 @@ import org.rigidparts.generate.CaseGenerator;
 import org.rigidparts.generate.CaseSpec;
 import org.rigidparts.generate.Catalog;
 import org.rigidparts.generate.GeneratedCase;
+import org.rigidparts.generate.Splits;
 import org.rigidparts.imagej.CaseFiles;
 
 /**
  * {@code generate}: draws every case of the {@link Catalog} into the output
  * folder and every case of the {@link BenchmarkCatalog} into its
- * {@code bench} sub-folder, each with its ground truth.
+ * {@code bench} sub-folder, each with its ground truth; with
+ * {@code --benchmark SPLIT}, the pairs of that split of {@link Splits}
+ * instead.
  */
 final class GenerateCommand extends Command {
     GenerateCommand(PrintStream out, PrintStream err) {
@@ -26,7 +29,21 @@ final class GenerateCommand extends Command {
 
     @Override
     int execute(String[] argv) {
-        Args a = Args.parse(argv, 1, new HashSet<>(Arrays.asList("out")), Collections.<String>emptySet());
+        Args a = Args.parse(argv, 1, new HashSet<>(Arrays.asList("out", "benchmark", "pairs")),
+                Collections.<String>emptySet());
+        if (a.options.containsKey("benchmark")) {
+            Splits.Split split;
+            try {
+                split = Splits.Split.parse(a.get("benchmark", ""));
+            } catch (IllegalArgumentException e) {
+                throw new Args.UsageException("--benchmark takes tune, test or final.");
+            }
+            int pairs = (int) a.getLong("pairs", Splits.DEFAULT_PAIRS);
+            if (pairs < 1) {
+                throw new Args.UsageException("--pairs needs at least 1.");
+            }
+            return write(Splits.cases(split, pairs), new File(a.get("out", "benchmark-" + split.label())));
+        }
         File dir = new File(a.get("out", "test-data"));
         int status = write(Catalog.testData(), dir);
         return status != 0 ? status : write(BenchmarkCatalog.cases(), new File(dir, "bench"));

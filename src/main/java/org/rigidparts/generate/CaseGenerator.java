@@ -12,17 +12,22 @@ public final class CaseGenerator {
 
     public static GeneratedCase generate(CaseSpec spec) {
         // Draw on a large scratch canvas with the root at its centre to find the extent.
-        HullRenderer scratch = new HullRenderer(SCRATCH, SCRATCH);
-        Pose s1 = shifted(spec.pose1, SCRATCH / 2.0, SCRATCH / 2.0);
-        Pose s2 = shifted(spec.pose2, SCRATCH / 2.0, SCRATCH / 2.0);
-        int[] box = union(bounds(scratch.paint(spec.model, s1)), bounds(scratch.paint(spec.model, s2)));
-        double dx = MARGIN - box[0] + SCRATCH / 2.0, dy = MARGIN - box[1] + SCRATCH / 2.0;
+        double off = Math.max(Math.max(Math.abs(spec.pose1.rootX), Math.abs(spec.pose1.rootY)),
+                Math.max(Math.abs(spec.pose2.rootX), Math.abs(spec.pose2.rootY)));
+        int side = Math.max(SCRATCH, 2 * (int) Math.ceil(RandomModels.reach(spec.model) + off) + 8);
+        HullRenderer scratch = new HullRenderer(side, side);
+        Pose s1 = shifted(spec.pose1, side / 2.0, side / 2.0);
+        Pose s2 = shifted(spec.pose2, side / 2.0, side / 2.0);
+        int[] box = union(bounds(scratch.paint(spec.model, s1), side), bounds(scratch.paint(spec.model, s2), side));
+        double dx = MARGIN - box[0] + side / 2.0, dy = MARGIN - box[1] + side / 2.0;
         int width = box[2] - box[0] + 1 + 2 * MARGIN;
         int height = box[3] - box[1] + 1 + 2 * MARGIN;
         HullRenderer renderer = new HullRenderer(width, height);
         Random rng = new Random(spec.seed);
         RenderedPose p1 = renderer.render(spec.model, shifted(spec.pose1, dx, dy), spec.sampling, spec.specks, rng);
         RenderedPose p2 = renderer.render(spec.model, shifted(spec.pose2, dx, dy), spec.sampling, spec.specks, rng);
+        p1 = spec.style.apply(p1, rng);
+        p2 = spec.style.apply(p2, rng);
         return new GeneratedCase(spec, p1, p2);
     }
 
@@ -30,11 +35,11 @@ public final class CaseGenerator {
         return new Pose(p.rootX + dx, p.rootY + dy, p.rootDegrees, p.jointDegrees);
     }
 
-    private static int[] bounds(int[] owner) {
+    private static int[] bounds(int[] owner, int side) {
         int minX = Integer.MAX_VALUE, minY = Integer.MAX_VALUE, maxX = -1, maxY = -1;
-        for (int y = 0; y < SCRATCH; y++) {
-            for (int x = 0; x < SCRATCH; x++) {
-                if (owner[y * SCRATCH + x] != 0) {
+        for (int y = 0; y < side; y++) {
+            for (int x = 0; x < side; x++) {
+                if (owner[y * side + x] != 0) {
                     minX = Math.min(minX, x);
                     maxX = Math.max(maxX, x);
                     minY = Math.min(minY, y);
@@ -42,7 +47,7 @@ public final class CaseGenerator {
                 }
             }
         }
-        if (maxX < 0 || minX == 0 || minY == 0 || maxX == SCRATCH - 1 || maxY == SCRATCH - 1) {
+        if (maxX < 0 || minX == 0 || minY == 0 || maxX == side - 1 || maxY == side - 1) {
             throw new IllegalStateException("model does not fit the scratch canvas");
         }
         return new int[] {minX, minY, maxX, maxY};

@@ -1,6 +1,10 @@
 package org.rigidparts.generate;
 
-/** Everything needed to draw one test case: a model in two poses, the sampling, noise and seed. */
+/**
+ * Everything needed to draw one test case: a model in two poses, the
+ * sampling and its style, noise, seed, and the true part of each model part
+ * (parts whose joint did not move are one rigid part to two poses).
+ */
 public final class CaseSpec {
     final String name;
     final String description;
@@ -10,9 +14,20 @@ public final class CaseSpec {
     final Sampling sampling;
     final int specks;
     final long seed;
+    final SamplingStyle style;
+    /** The true label of each model part (index 0: the root), 1-based; null for one label per part. */
+    final int[] partLabels;
 
     public CaseSpec(String name, String description, ArticulatedModel model, Pose pose1, Pose pose2,
             Sampling sampling, int specks, long seed) {
+        this(name, description, model, pose1, pose2, sampling, specks, seed, SamplingStyle.PLAIN, null);
+    }
+
+    public CaseSpec(String name, String description, ArticulatedModel model, Pose pose1, Pose pose2,
+            Sampling sampling, int specks, long seed, SamplingStyle style, int[] partLabels) {
+        if (partLabels != null && partLabels.length != model.partCount()) {
+            throw new IllegalArgumentException("one true label per part is needed: " + partLabels.length);
+        }
         this.name = name;
         this.description = description;
         this.model = model;
@@ -21,6 +36,8 @@ public final class CaseSpec {
         this.sampling = sampling;
         this.specks = specks;
         this.seed = seed;
+        this.style = style;
+        this.partLabels = partLabels == null ? null : partLabels.clone();
     }
 
     public String name() {
@@ -37,5 +54,10 @@ public final class CaseSpec {
 
     public Sampling sampling() {
         return sampling;
+    }
+
+    /** The true label of model part {@code part} (0-based). */
+    int trueLabel(int part) {
+        return partLabels == null ? part + 1 : partLabels[part];
     }
 }

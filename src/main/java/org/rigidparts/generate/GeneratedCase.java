@@ -40,20 +40,25 @@ public final class GeneratedCase {
             RenderedPose r = pose(pose);
             t[pose - 1] = new int[r.size()];
             for (int i = 0; i < r.size(); i++) {
-                t[pose - 1][i] = r.truth(i);
+                t[pose - 1][i] = r.truth(i) == 0 ? 0 : spec.trueLabel(r.truth(i) - 1);
             }
         }
         return new GroundTruth(t[0], t[1], trueJoints());
     }
 
-    /** The true joints: each links a child part to its parent. */
+    /**
+     * The true joints: each links a child part to its parent, by their true
+     * labels; a joint inside one true part (one that did not move) is none.
+     */
     public List<TrueJoint> trueJoints() {
         double[][] j1 = pose1.joints(), j2 = pose2.joints();
         List<TrueJoint> out = new ArrayList<>();
         for (int k = 0; k < j1.length; k++) {
             int child = (int) j1[k][3];
-            int parent = spec.model().parts().get(child - 1).parent() + 1;
-            out.add(new TrueJoint(parent, child, j1[k][0], j1[k][1], j2[k][0], j2[k][1], j1[k][2]));
+            int a = spec.trueLabel(spec.model().parts().get(child - 1).parent()), b = spec.trueLabel(child - 1);
+            if (a != b) {
+                out.add(new TrueJoint(a, b, j1[k][0], j1[k][1], j2[k][0], j2[k][1], j1[k][2]));
+            }
         }
         return out;
     }
