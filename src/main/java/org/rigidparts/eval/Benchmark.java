@@ -17,7 +17,7 @@ import org.rigidparts.core.SegmentationOptions;
 public final class Benchmark {
     public static final String CSV_HEADER =
             "case,method,accuracy,adjusted_rand,predicted_parts,true_parts,joint_error_px,scored_points,excluded_points,"
-                    + "resolution,explained,unlinked_sets,reliable,stopped_at_time_limit";
+                    + "resolution,explained,unlinked_sets,reliable,stopped_at_time_limit,accuracy_all";
 
     private Benchmark() {
     }
@@ -28,37 +28,59 @@ public final class Benchmark {
         return Evaluator.evaluate(name, s, truth);
     }
 
-    /** A fixed-width table, one row per case and a summary row. */
+    /**
+     * A fixed-width table, one row per case, a summary row, and last the
+     * success line (see {@link #successLine}).
+     */
     public static String table(String method, List<Score> scores) {
         StringBuilder b = new StringBuilder();
-        b.append(String.format(Locale.ROOT, "%-28s %-8s %8s %8s %6s %6s %9s%n", "case", "method", "accuracy", "ARI",
-                "parts", "true", "joint_px"));
-        int right = 0;
+        b.append(String.format(Locale.ROOT, "%-28s %-8s %8s %8s %8s %6s %6s %9s%n", "case", "method", "accuracy",
+                "all", "ARI", "parts", "true", "joint_px"));
         for (Score s : scores) {
-            b.append(String.format(Locale.ROOT, "%-28s %-8s %8.3f %8.3f %6d %6d %9s%n", s.name(), method,
-                    s.accuracy(), s.adjustedRand(), s.predictedParts(), s.trueParts(), fmt(s.jointError())));
-            right += s.isCorrect(0.9) ? 1 : 0;
+            b.append(String.format(Locale.ROOT, "%-28s %-8s %8.3f %8.3f %8.3f %6d %6d %9s%n", s.name(), method,
+                    s.accuracy(), s.accuracyAll(), s.adjustedRand(), s.predictedParts(), s.trueParts(),
+                    fmt(s.jointError())));
         }
         b.append(String.format(Locale.ROOT,
-                "%d cases; mean accuracy %.3f; median accuracy %.3f; right part count and accuracy >= 0.90: %d%n",
-                scores.size(), mean(scores), median(scores), right));
-        return b.toString();
+                "%d cases; mean accuracy %.3f (%.3f over all points, the joint bands too); median accuracy %.3f%n",
+                scores.size(), mean(scores, false), mean(scores, true), median(scores)));
+        return b.append(successLine(scores)).append('\n').toString();
+    }
+
+    /**
+     * "success K/N (P %)": the pairs with the true part count and an
+     * accuracy of at least {@link #RIGHT_ACCURACY}.
+     */
+    public static String successLine(List<Score> scores) {
+        int right = right(scores);
+        return String.format(Locale.ROOT, "success %d/%d (%.1f %%)", right, scores.size(),
+                scores.isEmpty() ? 0.0 : 100.0 * right / scores.size());
+    }
+
+    /** The accuracy a right pair needs beside its true part count. */
+    public static final double RIGHT_ACCURACY = 0.9;
+
+    static int right(List<Score> scores) {
+        int right = 0;
+        for (Score s : scores) {
+            right += s.isCorrect(RIGHT_ACCURACY) ? 1 : 0;
+        }
+        return right;
     }
 
     /** The same as {@link #table} as a Markdown table, for docs/benchmarks.md. */
     public static String markdown(String method, List<Score> scores) {
         StringBuilder b = new StringBuilder();
-        b.append("| case | method | accuracy | ARI | parts | true parts | joint error (px) |\n");
-        b.append("|---|---|---:|---:|---:|---:|---:|\n");
-        int right = 0;
+        b.append("| case | method | accuracy | all points | ARI | parts | true parts | joint error (px) |\n");
+        b.append("|---|---|---:|---:|---:|---:|---:|---:|\n");
         for (Score s : scores) {
-            b.append(String.format(Locale.ROOT, "| %s | %s | %.3f | %.3f | %d | %d | %s |%n", s.name(), method,
-                    s.accuracy(), s.adjustedRand(), s.predictedParts(), s.trueParts(), fmt(s.jointError())));
-            right += s.isCorrect(0.9) ? 1 : 0;
+            b.append(String.format(Locale.ROOT, "| %s | %s | %.3f | %.3f | %.3f | %d | %d | %s |%n", s.name(), method,
+                    s.accuracy(), s.accuracyAll(), s.adjustedRand(), s.predictedParts(), s.trueParts(),
+                    fmt(s.jointError())));
         }
         b.append(String.format(Locale.ROOT,
-                "%n%d cases; mean accuracy %.3f; median accuracy %.3f; right (true part count and accuracy >= 0.90): %d%n",
-                scores.size(), mean(scores), median(scores), right));
+                "%n%d cases; mean accuracy %.3f (%.3f over all points); median accuracy %.3f; %s%n", scores.size(),
+                mean(scores, false), mean(scores, true), median(scores), successLine(scores)));
         return b.toString();
     }
 
@@ -66,11 +88,11 @@ public final class Benchmark {
         StringBuilder b = new StringBuilder(CSV_HEADER).append('\n');
         for (Score s : scores) {
             boolean measured = !Double.isNaN(s.explained());
-            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s,%s,%s,%s%n", s.name(), method,
+            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s,%s,%s,%s,%.4f%n", s.name(), method,
                     s.accuracy(), s.adjustedRand(), s.predictedParts(), s.trueParts(), fmt(s.jointError()),
                     s.scoredPoints(), s.excludedPoints(), s.resolution(), share(s.explained()),
                     measured ? String.valueOf(s.unlinkedSets()) : "", measured ? (s.reliable() ? "yes" : "no") : "",
-                    s.stoppedAtTimeLimit() ? "yes" : "no"));
+                    s.stoppedAtTimeLimit() ? "yes" : "no", s.accuracyAll()));
         }
         File dir = file.getAbsoluteFile().getParentFile();
         if (dir != null && !dir.isDirectory() && !dir.mkdirs()) {
@@ -87,10 +109,10 @@ public final class Benchmark {
         return Double.isNaN(v) ? "n/a" : String.format(Locale.ROOT, "%.2f", v);
     }
 
-    static double mean(List<Score> scores) {
+    static double mean(List<Score> scores, boolean allPoints) {
         double s = 0;
         for (Score x : scores) {
-            s += x.accuracy();
+            s += allPoints ? x.accuracyAll() : x.accuracy();
         }
         return scores.isEmpty() ? Double.NaN : s / scores.size();
     }

@@ -37,7 +37,7 @@ public final class Evaluator {
             List<Joint> joints, GroundTruth truth, double resolution, double explained) {
         PointSet[] poses = {pose1, pose2};
         int[][] predicted = {predicted1, predicted2};
-        IntList t = new IntList(), p = new IntList();
+        IntList t = new IntList(), p = new IntList(), tAll = new IntList(), pAll = new IntList();
         int excluded = 0;
         int maxTrue = 0, maxPred = 0;
         boolean[] trueSeen = new boolean[1 << 16];
@@ -59,6 +59,8 @@ public final class Evaluator {
                 }
                 trueSeen[tl] = true;
                 maxTrue = Math.max(maxTrue, tl);
+                tAll.add(tl);
+                pAll.add(pl);
                 if (inJointBand(truth.joints(), pose, pts.x(i), pts.y(i), resolution)) {
                     excluded++;
                     continue;
@@ -68,10 +70,23 @@ public final class Evaluator {
             }
         }
         int[] ta = t.toArray(), pa = p.toArray();
+        double accuracy = matchedShare(ta, pa, maxPred, maxTrue);
+        double accuracyAll = matchedShare(tAll.toArray(), pAll.toArray(), maxPred, maxTrue);
+        double ari = AdjustedRand.index(ta, pa);
+        return new Score(name, accuracy, accuracyAll, ari, count(predSeen), count(trueSeen),
+                jointError(truth.joints(), joints), ta.length, excluded, resolution, explained);
+    }
+
+    /**
+     * The share of points whose predicted part is their true part after the
+     * one-to-one matching of parts that agrees on most points (Hungarian);
+     * NaN for no point.
+     */
+    private static double matchedShare(int[] truth, int[] predicted, int maxPred, int maxTrue) {
         double[][] gain = new double[maxPred + 1][maxTrue + 1];
-        for (int k = 0; k < ta.length; k++) {
-            if (pa[k] > 0) {
-                gain[pa[k]][ta[k]]++;
+        for (int k = 0; k < truth.length; k++) {
+            if (predicted[k] > 0) {
+                gain[predicted[k]][truth[k]]++;
             }
         }
         int[] assign = Hungarian.maximize(gain);
@@ -81,10 +96,7 @@ public final class Evaluator {
                 correct += gain[row][assign[row]];
             }
         }
-        double accuracy = ta.length == 0 ? Double.NaN : correct / ta.length;
-        double ari = AdjustedRand.index(ta, pa);
-        return new Score(name, accuracy, ari, count(predSeen), count(trueSeen),
-                jointError(truth.joints(), joints), ta.length, excluded, resolution, explained);
+        return truth.length == 0 ? Double.NaN : correct / truth.length;
     }
 
     private static boolean inJointBand(List<TrueJoint> joints, int pose, double x, double y, double resolution) {

@@ -4,6 +4,7 @@ package org.rigidparts.eval;
 public final class Score {
     private final String name;
     private final double accuracy;
+    private final double accuracyAll;
     private final double adjustedRand;
     private final int predictedParts;
     private final int trueParts;
@@ -15,15 +16,16 @@ public final class Score {
     private final int unlinkedSets;
     private final boolean stoppedAtTimeLimit;
 
-    Score(String name, double accuracy, double adjustedRand, int predictedParts, int trueParts, double jointError,
-            int scoredPoints, int excludedPoints, double resolution, double explained) {
-        this(name, accuracy, adjustedRand, predictedParts, trueParts, jointError, scoredPoints, excludedPoints,
-                resolution, explained, 0, false);
+    Score(String name, double accuracy, double accuracyAll, double adjustedRand, int predictedParts, int trueParts,
+            double jointError, int scoredPoints, int excludedPoints, double resolution, double explained) {
+        this(name, accuracy, accuracyAll, adjustedRand, predictedParts, trueParts, jointError, scoredPoints,
+                excludedPoints, resolution, explained, 0, false);
     }
 
-    private Score(String name, double accuracy, double adjustedRand, int predictedParts, int trueParts,
-            double jointError, int scoredPoints, int excludedPoints, double resolution, double explained,
-            int unlinkedSets, boolean stoppedAtTimeLimit) {
+    private Score(String name, double accuracy, double accuracyAll, double adjustedRand, int predictedParts,
+            int trueParts, double jointError, int scoredPoints, int excludedPoints, double resolution,
+            double explained, int unlinkedSets, boolean stoppedAtTimeLimit) {
+        this.accuracyAll = accuracyAll;
         this.unlinkedSets = unlinkedSets;
         this.stoppedAtTimeLimit = stoppedAtTimeLimit;
         this.resolution = resolution;
@@ -72,8 +74,8 @@ public final class Score {
      * links, stopped at its time limit or not.
      */
     Score withOwnFlags(int sets, boolean stopped) {
-        return new Score(name, accuracy, adjustedRand, predictedParts, trueParts, jointError, scoredPoints,
-                excludedPoints, resolution, explained, sets, stopped);
+        return new Score(name, accuracy, accuracyAll, adjustedRand, predictedParts, trueParts, jointError,
+                scoredPoints, excludedPoints, resolution, explained, sets, stopped);
     }
 
     /**
@@ -85,9 +87,18 @@ public final class Score {
                 || (explained >= org.rigidparts.core.Segmentation.RELIABLE_SHARE && unlinkedSets == 0);
     }
 
-    /** Share of scored points whose part is right after the best one-to-one matching of parts. */
+    /**
+     * Share of scored points whose part is right after the best one-to-one
+     * matching of parts; the points near a true joint are not scored (see
+     * Evaluator).
+     */
     public double accuracy() {
         return accuracy;
+    }
+
+    /** The same share over every point of the object, those near a joint too. */
+    public double accuracyAll() {
+        return accuracyAll;
     }
 
     public double adjustedRand() {

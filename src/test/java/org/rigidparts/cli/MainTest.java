@@ -68,7 +68,7 @@ class MainTest {
         out.reset();
         assertEquals(0, run("evaluate", "--labels", new File(dir, stem + "-labels.tif").getPath(),
                 new File(TestFiles.testData(), stem + ".tif").getPath()));
-        assertTrue(out().contains("right part count and accuracy >= 0.90: 1"), out());
+        assertTrue(out().endsWith("success 1/1 (100.0 %)\n"), out());
         ImagePlus labels = StackFiles.open(new File(dir, stem + "-labels.tif"));
         assertEquals(2, labels.getStackSize());
         assertEquals(16, labels.getBitDepth());
@@ -129,8 +129,9 @@ class MainTest {
         out.reset();
         assertEquals(0, run("evaluate", "--time-limit", "0.001", "--csv", csv.getPath(), input.getPath()));
         List<String> rows = Files.readAllLines(csv.toPath());
-        assertTrue(rows.get(0).endsWith(",stopped_at_time_limit"), rows.get(0));
-        assertTrue(rows.get(1).endsWith(",yes"), rows.get(1));
+        int column = java.util.Arrays.asList(rows.get(0).split(",")).indexOf("stopped_at_time_limit");
+        assertTrue(column >= 0, rows.get(0));
+        assertEquals("yes", rows.get(1).split(",")[column], rows.get(1));
     }
 
     @Test
