@@ -81,6 +81,44 @@ public final class Benchmark {
         b.append(String.format(Locale.ROOT,
                 "%n%d cases; mean accuracy %.3f (%.3f over all points); median accuracy %.3f; %s%n", scores.size(),
                 mean(scores, false), mean(scores, true), median(scores), successLine(scores)));
+        for (int field = 0; field < SPLIT_FIELDS.length; field++) {
+            String groups = groups(scores, field);
+            if (!groups.isEmpty()) {
+                b.append('\n').append(groups);
+            }
+        }
+        return b.toString();
+    }
+
+    /** The fields of a split pair's name (see Splits), by which its summaries are grouped. */
+    private static final String[] SPLIT_FIELDS = {"family", "tier", "sampling"};
+    private static final java.util.regex.Pattern SPLIT_NAME = java.util.regex.Pattern.compile(
+            "^[a-z]+-\\d+-(.+)-(easy|medium|hard)-(dense|traced|sparse)(-.*)?$");
+
+    /**
+     * For the pairs named as a split's are, right pairs and mean accuracies
+     * per value of one field of the name, as a Markdown table; "" when no
+     * pair has such a name.
+     */
+    static String groups(List<Score> scores, int field) {
+        java.util.Map<String, List<Score>> by = new java.util.TreeMap<>();
+        for (Score s : scores) {
+            java.util.regex.Matcher m = SPLIT_NAME.matcher(s.name());
+            if (m.matches()) {
+                by.computeIfAbsent(m.group(field + 1), k -> new java.util.ArrayList<>()).add(s);
+            }
+        }
+        if (by.isEmpty()) {
+            return "";
+        }
+        StringBuilder b = new StringBuilder(String.format(Locale.ROOT,
+                "| %s | right | mean accuracy | over all points |%n|---|---:|---:|---:|%n", SPLIT_FIELDS[field]));
+        for (java.util.Map.Entry<String, List<Score>> e : by.entrySet()) {
+            List<Score> g = e.getValue();
+            int right = right(g);
+            b.append(String.format(Locale.ROOT, "| %s | %d/%d (%.0f %%) | %.3f | %.3f |%n", e.getKey(), right, g.size(),
+                    100.0 * right / g.size(), mean(g, false), mean(g, true)));
+        }
         return b.toString();
     }
 

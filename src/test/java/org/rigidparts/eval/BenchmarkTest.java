@@ -1,0 +1,40 @@
+package org.rigidparts.eval;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.Arrays;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+
+/** The tables of evaluate: the success line last, and split pairs summed up by family, tier and sampling. */
+class BenchmarkTest {
+    private static Score score(String name, double accuracy, int parts, int trueParts) {
+        return new Score(name, accuracy, accuracy - 0.05, 0.9, parts, trueParts, 1.0, 100, 10, 1.0, Double.NaN);
+    }
+
+    private final List<Score> scores = Arrays.asList(
+            score("test-000-rods-easy-dense", 0.95, 3, 3),
+            score("test-001-tools-easy-traced-wobble", 0.99, 3, 2),
+            score("test-002-rods-hard-sparse", 0.83, 2, 2),
+            score("test-003-near-symmetric-hard-dense-2px", 0.91, 4, 4));
+
+    @Test
+    void theTableEndsWithTheSuccessLine() {
+        String table = Benchmark.table("feature", scores);
+        String[] lines = table.split("\n");
+        assertEquals("success 2/4 (50.0 %)", lines[lines.length - 1]);
+        assertTrue(table.contains("mean accuracy 0.920 (0.870 over all points"), table);
+    }
+
+    @Test
+    void splitPairsAreSummedUpPerFamilyTierAndSampling() {
+        assertEquals("| family | right | mean accuracy | over all points |\n|---|---:|---:|---:|\n"
+                + "| near-symmetric | 1/1 (100 %) | 0.910 | 0.860 |\n"
+                + "| rods | 1/2 (50 %) | 0.890 | 0.840 |\n"
+                + "| tools | 0/1 (0 %) | 0.990 | 0.940 |\n", Benchmark.groups(scores, 0));
+        assertTrue(Benchmark.groups(scores, 1).contains("| hard | 1/2 (50 %) | 0.870 | 0.820 |"));
+        assertTrue(Benchmark.groups(scores, 2).contains("| traced | 0/1 (0 %) | 0.990 | 0.940 |"));
+        assertEquals("", Benchmark.groups(Arrays.asList(score("chain2-dense", 1, 2, 2)), 0));
+    }
+}
