@@ -6,7 +6,7 @@ import org.rigidparts.core.IntList;
 /**
  * Draws a posed model as a filled silhouette (each part's shapes, see
  * PartShape), then samples its hull: every
- * boundary pixel (dense) or points at random 7-10 px steps along the
+ * boundary pixel (dense) or points at random steps (7-10 px traced, 3-6 px sparse) along the
  * marching-squares contour (traced). Uses StrictMath so the same seed draws
  * the same pixels on every JVM.
  */
@@ -68,7 +68,7 @@ public final class HullRenderer {
         if (sampling == Sampling.DENSE) {
             boundaryPixels(owner, px, py);
         } else {
-            tracedContour(owner, rng, px, py);
+            tracedContour(owner, rng, px, py, sampling.minStep, sampling.maxStep);
         }
         IntList labels = new IntList(px.size());
         for (int i = 0; i < px.size(); i++) {
@@ -97,10 +97,10 @@ public final class HullRenderer {
     /**
      * Walks every closed contour of the silhouette (marching squares, with
      * diagonal foreground pixels taken as connected) and drops a point at
-     * random 7-10 px steps of arc length. Each point is the foreground pixel
+     * random steps of arc length between the two given. Each point is the foreground pixel
      * next to its contour position.
      */
-    private void tracedContour(int[] owner, Random rng, IntList px, IntList py) {
+    private void tracedContour(int[] owner, Random rng, IntList px, IntList py, double minStep, double maxStep) {
         // Edge points sit on the links between neighbouring pixel centres; the grid is padded by
         // one pixel on each side so that every contour closes.
         int gw = width + 2, gh = height + 2;
@@ -159,12 +159,12 @@ public final class HullRenderer {
                 prev = cur;
                 cur = next;
             }
-            sampleLoop(owner, loop, gw, rng, taken, px, py);
+            sampleLoop(owner, loop, gw, rng, taken, px, py, minStep, maxStep);
         }
     }
 
     private void sampleLoop(int[] owner, IntList loop, int gw, Random rng, boolean[] taken, IntList px,
-            IntList py) {
+            IntList py, double minStep, double maxStep) {
         int n = loop.size();
         double[] ex = new double[n + 1], ey = new double[n + 1];
         for (int k = 0; k <= n; k++) {
@@ -178,12 +178,12 @@ public final class HullRenderer {
             total += Math.hypot(ex[k] - ex[k - 1], ey[k] - ey[k - 1]);
             cum[k] = total;
         }
-        double step = Sampling.TRACED_MAX_STEP - Sampling.TRACED_MIN_STEP;
-        double pos = rng.nextDouble() * Sampling.TRACED_MIN_STEP;
+        double step = maxStep - minStep;
+        double pos = rng.nextDouble() * minStep;
         int seg = 1;
         int placed = 0;
         // Stop short of the start so that the closing gap is no smaller than a step.
-        while (pos < total - Sampling.TRACED_MIN_STEP + 1e-9 || (pos < total && placed == 0)) {
+        while (pos < total - minStep + 1e-9 || (pos < total && placed == 0)) {
             while (cum[seg] < pos) {
                 seg++;
             }
@@ -197,7 +197,7 @@ public final class HullRenderer {
                 py.add(pix[1]);
             }
             placed++;
-            pos += Sampling.TRACED_MIN_STEP + rng.nextDouble() * step;
+            pos += minStep + rng.nextDouble() * step;
         }
     }
 

@@ -6,7 +6,7 @@ import org.rigidparts.core.IntList;
 
 /**
  * How a rendered hull is changed into what a user brings: points dropped at
- * random (sparse), a traced hull's points moved by a pixel (wobble) and
+ * random, a traced hull's points moved by a pixel (wobble) and
  * stretches of it left out (gaps), and lines drawn wider than a pixel. The
  * plain style changes nothing and draws no random number.
  */
@@ -35,11 +35,11 @@ public final class SamplingStyle {
         return keep == 1 && !wobble && gaps == 0 && lineWidth == 1;
     }
 
-    /** A short label, e.g. "sparse30-2px" or "wobble-gaps2". */
+    /** A short label, e.g. "kept85" or "wobble-gaps2-3px". */
     public String label() {
         StringBuilder b = new StringBuilder();
         if (keep < 1) {
-            b.append(String.format(Locale.ROOT, "-sparse%.0f", 100 * keep));
+            b.append(String.format(Locale.ROOT, "-kept%.0f", 100 * keep));
         }
         if (wobble) {
             b.append("-wobble");
@@ -113,13 +113,14 @@ public final class SamplingStyle {
     }
 
     /**
-     * A random style for the benchmark: a sparse hull keeps 15-40 % of the
-     * dense one's points; a traced one wobbles half the time and has one or
-     * two gaps half the time; a quarter of the dense and traced hulls are
-     * drawn 2-4 px wide.
+     * A random style for the benchmark, by how the hull was sampled: a traced
+     * hull wobbles half the time and has one or two gaps half the time; a
+     * sparse one (every 3-6 px) loses up to a fifth of its points at random;
+     * a quarter of the dense and traced hulls are drawn 2-4 px wide.
      */
-    static SamplingStyle draw(Random rng, boolean traced, boolean sparse) {
-        double keep = sparse ? 0.15 + 0.25 * rng.nextDouble() : 1;
+    static SamplingStyle draw(Random rng, Sampling sampling) {
+        boolean traced = sampling == Sampling.TRACED, sparse = sampling == Sampling.SPARSE;
+        double keep = sparse ? 0.8 + 0.2 * rng.nextDouble() : 1;
         boolean wobble = traced && rng.nextBoolean();
         int gaps = traced && rng.nextBoolean() ? 1 + rng.nextInt(2) : 0;
         int width = !sparse && rng.nextDouble() < 0.25 ? 2 + rng.nextInt(3) : 1;

@@ -64,8 +64,6 @@ public final class Splits {
         }
     }
 
-    /** How the hull becomes points. */
-    public enum Kind { DENSE, TRACED, SPARSE }
 
     /** Pairs per split by default: 13 of each family and tier, the kinds in turn. */
     public static final int DEFAULT_PAIRS = 13 * 8 * 3;
@@ -96,7 +94,8 @@ public final class Splits {
         ObjectFamilies.Family[] families = ObjectFamilies.Family.values();
         ObjectFamilies.Family family = families[index % families.length];
         Tier tier = Tier.values()[(index / families.length) % Tier.values().length];
-        Kind kind = Kind.values()[(index / (families.length * Tier.values().length)) % Kind.values().length];
+        Sampling sampling = Sampling.values()[(index / (families.length * Tier.values().length))
+                % Sampling.values().length];
         long seed = split.base + index;
         Random rng = new Random(seed);
         ArticulatedModel unit = ObjectFamilies.draw(family, rng);
@@ -106,20 +105,18 @@ public final class Splits {
         double scale = size / PosePairs.restExtent(unit);
         ArticulatedModel model = unit.scaled(scale);
         Pose p1 = scaled(pair[0], scale), p2 = scaled(pair[1], scale);
-        SamplingStyle style = SamplingStyle.draw(rng, kind == Kind.TRACED, kind == Kind.SPARSE);
+        SamplingStyle style = SamplingStyle.draw(rng, sampling);
         int[] labels = trueLabels(model, still);
         int stillCount = 0;
         for (boolean s : still) {
             stillCount += s ? 1 : 0;
         }
         String name = String.format(Locale.ROOT, "%s-%03d-%s-%s-%s", split.label(), index, family.label(), tier.label(),
-                kind.name().toLowerCase(Locale.ROOT)) + (style.isPlain() || kind == Kind.SPARSE ? ""
-                        : "-" + style.label());
+                sampling.name().toLowerCase(Locale.ROOT)) + (style.isPlain() ? "" : "-" + style.label());
         String what = String.format(Locale.ROOT, "%s (%s, %d parts, %d of them one with their parent), %s, %.0f px, "
                 + "%s, %s", family.label(), model.name(), model.partCount(), stillCount, tier.label(), size,
-                kind.name().toLowerCase(Locale.ROOT), style.label());
-        return new CaseSpec(name, what, model, p1, p2, kind == Kind.TRACED ? Sampling.TRACED : Sampling.DENSE,
-                tier.specks, seed, style, labels);
+                sampling.name().toLowerCase(Locale.ROOT), style.label());
+        return new CaseSpec(name, what, model, p1, p2, sampling, tier.specks, seed, style, labels);
     }
 
     private static Pose scaled(Pose p, double s) {

@@ -26,7 +26,7 @@ class BenchmarkCatalogTest {
         }
         assertEquals(new HashSet<>(java.util.Arrays.asList("puppet", "chain2", "chain3", "chain4", "star",
                 "scissors", "animal")), objects);
-        assertEquals(BenchmarkCatalog.Tier.values().length * Sampling.values().length, cells.size(), cells.toString());
+        assertEquals(BenchmarkCatalog.Tier.values().length * 2, cells.size(), cells.toString()); // dense, traced
         // the puppet has three pairs per tier, each other object two, each drawn dense and traced
         for (int n : cells.values()) {
             assertEquals(3 + 6 * 2, n, cells.toString());

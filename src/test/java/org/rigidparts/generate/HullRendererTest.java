@@ -39,6 +39,16 @@ class HullRendererTest {
     }
 
     @Test
+    void sparseHullIsSampledEveryThreeToSixPixels() {
+        RenderedPose p = new HullRenderer(200, 200).render(disc(), new Pose(100, 100, 0), Sampling.SPARSE, 0,
+                new Random(1));
+        double perimeter = 2 * Math.PI * 50;
+        assertTrue(p.size() >= perimeter / 6 - 1 && p.size() <= perimeter / 3 + 1, "points " + p.size());
+        double r = Resolution.medianNearestNeighbourDistance(p.points());
+        assertTrue(r >= 2.5 && r <= 6.5, "resolution " + r);
+    }
+
+    @Test
     void specksAreLabelledNoise() {
         RenderedPose p = new HullRenderer(300, 300).render(disc(), new Pose(150, 150, 0), Sampling.TRACED, 4,
                 new Random(2));
