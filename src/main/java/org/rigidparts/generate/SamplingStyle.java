@@ -12,11 +12,14 @@ import org.rigidparts.core.IntList;
  */
 public final class SamplingStyle {
     public static final SamplingStyle PLAIN = new SamplingStyle(1, false, 0, 1);
+    /** The shortest and longest gap, in points: 15-60 px of a tracing with points 7-10 px apart. */
+    static final int GAP_MIN = 2;
+    static final int GAP_MAX = 6;
 
     /** Share of the points kept, 1 for all. */
     final double keep;
     final boolean wobble;
-    /** Stretches of the point list, each about a tenth of it, left out. */
+    /** Runs of 2-6 consecutive points of the list left out, as a tracing misses a stretch. */
     final int gaps;
     /** Line width, px. */
     final int lineWidth;
@@ -65,7 +68,7 @@ public final class SamplingStyle {
         int n = p.size();
         boolean[] drop = new boolean[n];
         for (int g = 0; g < gaps && n > 0; g++) {
-            int len = Math.max(1, (int) Math.round(n * (0.05 + 0.1 * rng.nextDouble()))), at = rng.nextInt(n);
+            int len = GAP_MIN + rng.nextInt(GAP_MAX - GAP_MIN + 1), at = rng.nextInt(n);
             for (int k = 0; k < len; k++) {
                 drop[(at + k) % n] = true;
             }
@@ -116,14 +119,14 @@ public final class SamplingStyle {
      * A random style for the benchmark, by how the hull was sampled: a traced
      * hull wobbles half the time and has one or two gaps half the time; a
      * sparse one (every 3-6 px) loses up to a fifth of its points at random;
-     * a quarter of the dense and traced hulls are drawn 2-4 px wide.
+     * a quarter of the dense outlines, which are lines, are drawn 2-4 px wide.
      */
     static SamplingStyle draw(Random rng, Sampling sampling) {
         boolean traced = sampling == Sampling.TRACED, sparse = sampling == Sampling.SPARSE;
         double keep = sparse ? 0.8 + 0.2 * rng.nextDouble() : 1;
         boolean wobble = traced && rng.nextBoolean();
         int gaps = traced && rng.nextBoolean() ? 1 + rng.nextInt(2) : 0;
-        int width = !sparse && rng.nextDouble() < 0.25 ? 2 + rng.nextInt(3) : 1;
+        int width = sampling == Sampling.DENSE && rng.nextDouble() < 0.25 ? 2 + rng.nextInt(3) : 1;
         return new SamplingStyle(keep, wobble, gaps, width);
     }
 }

@@ -49,7 +49,7 @@ class SamplingStyleTest {
         assertEquals(50, sparse.size(), 15);
         RenderedPose gapped = new SamplingStyle(1, false, 2, 1).apply(box(), new Random(3));
         int removed = 200 - gapped.size();
-        assertTrue(removed >= 2 * 10 && removed <= 2 * 30, "removed " + removed);
+        assertTrue(removed >= SamplingStyle.GAP_MIN && removed <= 2 * SamplingStyle.GAP_MAX, "removed " + removed);
         RenderedPose wobbly = new SamplingStyle(1, true, 0, 1).apply(box(), new Random(4));
         int moved = 0;
         for (int i = 0; i < wobbly.size(); i++) {
