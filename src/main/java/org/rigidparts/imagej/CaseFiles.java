@@ -109,11 +109,38 @@ public final class CaseFiles {
     /** Writes the three files of a generated case into {@code dir}. */
     public static void write(GeneratedCase c, File dir) throws IOException {
         String name = c.spec().name();
+        ImagePlus[] images = images(c);
+        StackFiles.saveCompressed(images[0], new File(dir, name + ".tif"));
+        StackFiles.saveCompressed(images[1], new File(dir, name + "-truth.tif"));
+        CsvTables.writeTrueJoints(new File(dir, name + "-truth.csv"), c.truth().joints());
+    }
+
+    /**
+     * A generated case as {@link #read} would give it once written: its
+     * points in the stack's raster order, with the joints as the table
+     * stores them, so that a pipeline sees exactly what it sees from the
+     * files.
+     */
+    public static CaseFiles of(GeneratedCase c) {
+        ImagePlus[] images = images(c);
+        PointSet[] poses = ImagePoints.fromStack(images[0]);
+        int[] t1 = StackFiles.labelsAt(images[1], 1, poses[0]);
+        int[] t2 = StackFiles.labelsAt(images[1], 2, poses[1]);
+        List<TrueJoint> joints = new ArrayList<>();
+        for (TrueJoint j : c.truth().joints()) {
+            joints.add(new TrueJoint(j.partA(), j.partB(), CsvTables.stored(j.x(1)), CsvTables.stored(j.y(1)),
+                    CsvTables.stored(j.x(2)), CsvTables.stored(j.y(2)), CsvTables.stored(j.radius())));
+        }
+        return new CaseFiles(c.spec().name(), c.width(), c.height(), poses[0], poses[1],
+                new GroundTruth(t1, t2, joints));
+    }
+
+    /** The hull stack and the truth's label stack of a generated case. */
+    private static ImagePlus[] images(GeneratedCase c) {
+        String name = c.spec().name();
         PointSet p1 = c.pose(1).points(), p2 = c.pose(2).points();
         GroundTruth truth = c.truth();
-        StackFiles.saveCompressed(StackFiles.hullStack(name, c.width(), c.height(), p1, p2), new File(dir, name + ".tif"));
-        StackFiles.saveCompressed(StackFiles.labelStack(name + "-truth", c.width(), c.height(), p1, p2,
-                truth.labels(1), truth.labels(2)), new File(dir, name + "-truth.tif"));
-        CsvTables.writeTrueJoints(new File(dir, name + "-truth.csv"), truth.joints());
+        return new ImagePlus[] {StackFiles.hullStack(name, c.width(), c.height(), p1, p2),
+            StackFiles.labelStack(name + "-truth", c.width(), c.height(), p1, p2, truth.labels(1), truth.labels(2))};
     }
 }

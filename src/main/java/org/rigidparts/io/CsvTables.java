@@ -50,6 +50,11 @@ public final class CsvTables {
         }
     }
 
+    /** A coordinate as the joint tables store it: to three decimals. */
+    public static double stored(double v) {
+        return Double.parseDouble(String.format(Locale.ROOT, "%.3f", v));
+    }
+
     public static void writeTrueJoints(File file, List<TrueJoint> joints) throws IOException {
         try (Writer w = open(file)) {
             w.write(TRUE_JOINTS_HEADER + "\n");
