@@ -36,6 +36,15 @@ public final class CaseGenerator {
     }
 
     private static int[] bounds(int[] owner, int side) {
+        int[] box = paintedBox(owner, side);
+        if (box == null || box[0] == 0 || box[1] == 0 || box[2] == side - 1 || box[3] == side - 1) {
+            throw new IllegalStateException("model does not fit the scratch canvas");
+        }
+        return box;
+    }
+
+    /** The box {minX, minY, maxX, maxY} of the painted pixels of a square canvas, or null when none is. */
+    static int[] paintedBox(int[] owner, int side) {
         int minX = Integer.MAX_VALUE, minY = Integer.MAX_VALUE, maxX = -1, maxY = -1;
         for (int y = 0; y < side; y++) {
             for (int x = 0; x < side; x++) {
@@ -47,10 +56,7 @@ public final class CaseGenerator {
                 }
             }
         }
-        if (maxX < 0 || minX == 0 || minY == 0 || maxX == side - 1 || maxY == side - 1) {
-            throw new IllegalStateException("model does not fit the scratch canvas");
-        }
-        return new int[] {minX, minY, maxX, maxY};
+        return maxX < 0 ? null : new int[] {minX, minY, maxX, maxY};
     }
 
     private static int[] union(int[] a, int[] b) {

@@ -104,17 +104,7 @@ final class PosePairs {
         double reach = RandomModels.reach(model);
         int side = 2 * (int) Math.ceil(reach) + 8, c = side / 2;
         int[] owner = new HullRenderer(side, side).paint(model, new Pose(c, c, 0));
-        int minX = side, minY = side, maxX = -1, maxY = -1;
-        for (int y = 0; y < side; y++) {
-            for (int x = 0; x < side; x++) {
-                if (owner[y * side + x] != 0) {
-                    minX = Math.min(minX, x);
-                    maxX = Math.max(maxX, x);
-                    minY = Math.min(minY, y);
-                    maxY = Math.max(maxY, y);
-                }
-            }
-        }
-        return Math.max(1, Math.max(maxX - minX, maxY - minY) + 1);
+        int[] box = CaseGenerator.paintedBox(owner, side);
+        return box == null ? 1 : Math.max(box[2] - box[0], box[3] - box[1]) + 1;
     }
 }
