@@ -8,7 +8,9 @@ public enum Method {
     /** Thesis chapter 3: PCA split, cluster tree, ICP/Procrustes matching, merging. */
     LINEAR("linear"),
     /** Thesis chapter 4: normals, FPFH, reciprocal matching, RANSAC, joint rotation. */
-    FEATURE("feature");
+    FEATURE("feature"),
+    /** One energy over proposed motions (select package), proposals from the feature stages. */
+    ENERGY("energy");
 
     private final String key;
 
@@ -26,6 +28,6 @@ public enum Method {
                 return m;
             }
         }
-        throw new InputException("Unknown method \"" + s + "\"; use linear or feature.");
+        throw new InputException("Unknown method \"" + s + "\"; use linear, feature or energy.");
     }
 }

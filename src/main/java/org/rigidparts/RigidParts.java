@@ -1,6 +1,8 @@
 package org.rigidparts;
 
 import org.rigidparts.feature.FeaturePipeline;
+import org.rigidparts.feature.FeatureProposals;
+import org.rigidparts.select.EnergySegmentation;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.Segmentation;
@@ -22,6 +24,9 @@ public final class RigidParts {
                 return LinearPipeline.run(pose1, pose2, options, progress);
             case FEATURE:
                 return FeaturePipeline.run(pose1, pose2, options, progress);
+            case ENERGY:
+                return EnergySegmentation.run(pose1, pose2, options, progress,
+                        (o1, o2, r, scale, timer) -> new FeatureProposals(o1, o2, options, r, scale, timer));
             default:
                 throw new IllegalArgumentException(method.toString());
         }

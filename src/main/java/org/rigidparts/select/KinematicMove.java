@@ -1,0 +1,144 @@
+package org.rigidparts.select;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.rigidparts.core.RigidTransform;
+
+/**
+ * The kinematic move of {@link MotionSelection}: the parts form a tree by
+ * pose-1 contact, rooted at the largest; a part whose motion breaks its joint
+ * to its parent is given, with everything beyond it, the joint rotations
+ * about their contacts (Kinematics.jointRotation); the points are labelled
+ * again by expansion, and the move is kept when the whole energy, the
+ * kinematic term included, falls. It is what puts two alike limbs that
+ * traded places back on their own sides. The labelling that trusts the
+ * pose-1 labels runs each round even with no joint broken, and is kept
+ * when it alone lowers the energy.
+ */
+final class KinematicMove {
+    private KinematicMove() {
+    }
+
+    /** Returns whether a move was kept. */
+    static boolean apply(MotionSelection s, Kinematics kin) {
+        int m = s.motions.size() + 1, n1 = s.data.n1;
+        if (m < 3) {
+            return false;
+        }
+        Kinematics.Contacts contacts = kin.contacts(s.labels, m);
+        int[] size = new int[m];
+        for (int f : s.labels) {
+            size[f]++;
+        }
+        int root = 1;
+        for (int k = 2; k < m; k++) {
+            root = size[k] > size[root] ? k : root;
+        }
+        int[] parent = new int[m];
+        Arrays.fill(parent, -1);
+        List<Integer> order = new ArrayList<>();
+        ArrayDeque<Integer> queue = new ArrayDeque<>();
+        parent[root] = 0;
+        queue.add(root);
+        while (!queue.isEmpty()) {
+            int u = queue.poll();
+            order.add(u);
+            for (int v = 1; v < m; v++) {
+                if (parent[v] < 0 && size[v] > 0 && contacts.touch(u, v)) {
+                    parent[v] = u;
+                    queue.add(v);
+                }
+            }
+        }
+        double energy = energy(s, kin, s.labelling(s.columns), s.motions);
+        boolean[] broken = new boolean[m];
+        for (int u : order) {
+            int p = parent[u];
+            broken[u] = u != root && contacts.touch(p, u) && !kin.joined(Kinematics.gap(s.motions.get(p - 1),
+                    s.motions.get(u - 1), contacts.x(p, u), contacts.y(p, u)));
+        }
+        // all broken joints in one move: two alike limbs that traded places must both go back at
+        // once, since either alone leaves its new images held by the other
+        List<RigidTransform> moved = new ArrayList<>(s.motions);
+        boolean[] changed = new boolean[m];
+        for (int v : order) {
+            int pv = parent[v];
+            if (v != root && (broken[v] || changed[pv]) && contacts.touch(pv, v)) {
+                moved.set(v - 1, kin.jointRotation(nodes1(s.labels, v, n1), moved.get(pv - 1), contacts.x(pv, v),
+                        contacts.y(pv, v)));
+                changed[v] = true;
+            }
+        }
+        // tried even when no joint is broken: the labelling that trusts pose 1 may lower the
+        // energy by itself
+        return !s.deadline.reached() && trial(s, kin, moved, m, energy);
+    }
+
+    /**
+     * Labels the points for the moved motions, trusting the pose-1 labels
+     * first (a pose-2 point follows a motion onto that label's pose-1 points
+     * only), then as every round does; keeps the result when the energy
+     * falls below {@code current}, and says whether it did.
+     */
+    private static boolean trial(MotionSelection s, Kinematics kin, List<RigidTransform> moved, int m,
+            double current) {
+        List<double[]> first = new ArrayList<>();
+        for (int k = 1; k < m; k++) {
+            first.add(s.data.column(moved.get(k - 1), s.data.heldInPose1(MotionSelection.held(s.labels, k, k))));
+        }
+        PottsLabelling l = s.labelling(first);
+        l.expandAll(MotionSelection.MAX_CYCLES, 1e-6);
+        List<double[]> held = new ArrayList<>();
+        for (int k = 1; k < m; k++) {
+            held.add(s.data.column(moved.get(k - 1), s.data.heldBy(MotionSelection.held(l.label, k, k))));
+        }
+        PottsLabelling trial = s.labelling(held, l.label);
+        trial.expandAll(MotionSelection.MAX_CYCLES, 1e-6);
+        if (energy(s, kin, trial, moved) >= current) {
+            return false;
+        }
+        s.motions.clear();
+        s.motions.addAll(moved);
+        s.wholes.clear();
+        for (RigidTransform t : moved) {
+            s.wholes.add(s.data.column(t));
+        }
+        s.columns.clear();
+        s.columns.addAll(held);
+        System.arraycopy(trial.label, 0, s.labels, 0, s.labels.length);
+        return true;
+    }
+
+    private static double energy(MotionSelection s, Kinematics kin, PottsLabelling l, List<RigidTransform> motions) {
+        return l.energy() + s.labelCost * used(l.label, motions.size() + 1) + kin.energy(l.label, motions);
+    }
+
+    static int used(int[] labels, int m) {
+        boolean[] u = new boolean[m];
+        for (int f : labels) {
+            u[f] = true;
+        }
+        int k = 0;
+        for (int f = 1; f < m; f++) {
+            k += u[f] ? 1 : 0;
+        }
+        return k;
+    }
+
+    private static int[] nodes1(int[] labels, int k, int n1) {
+        int c = 0;
+        for (int i = 0; i < n1; i++) {
+            c += labels[i] == k ? 1 : 0;
+        }
+        int[] out = new int[c];
+        c = 0;
+        for (int i = 0; i < n1; i++) {
+            if (labels[i] == k) {
+                out[c++] = i;
+            }
+        }
+        return out;
+    }
+}

@@ -1,0 +1,142 @@
+package org.rigidparts.select;
+
+import java.util.List;
+import org.rigidparts.core.RigidTransform;
+
+/**
+ * The kinematic term of the energy: two parts that touch in pose 1 should
+ * be joined, so their relative motion should have a fixed point near where
+ * they touch (thesis 3.4 places joints there). A pair pays
+ * {@code cost * min(1, (gap / tolerance)^2)}, where the gap is the smaller of
+ * how far the two motions carry the contact apart and how far the relative
+ * motion's fixed point lies from it: the first is small for parts that
+ * hardly turned against each other, the second for parts that turned a lot.
+ * Without this term two alike limbs may trade places between the poses at
+ * no cost in the data.
+ */
+final class Kinematics {
+    /** Below this relative turn the fixed point is too ill-conditioned to read. */
+    static final double MIN_TURN = Math.toRadians(2);
+
+    private final MotionEnergy data;
+    private final NeighbourGraph graph;
+    private final double tolerance;
+    private final double cost;
+
+    Kinematics(MotionEnergy data, NeighbourGraph graph, double tolerance, double cost) {
+        this.data = data;
+        this.graph = graph;
+        this.tolerance = tolerance;
+        this.cost = cost;
+    }
+
+    /** Where labels touch in pose 1: per pair (a * m + b, a < b) the number of edges and their mid-points' sums. */
+    static final class Contacts {
+        final int m;
+        final int[] count;
+        final double[] sx;
+        final double[] sy;
+
+        Contacts(int m) {
+            this.m = m;
+            count = new int[m * m];
+            sx = new double[m * m];
+            sy = new double[m * m];
+        }
+
+        double x(int a, int b) {
+            int k = Math.min(a, b) * m + Math.max(a, b);
+            return sx[k] / count[k];
+        }
+
+        double y(int a, int b) {
+            int k = Math.min(a, b) * m + Math.max(a, b);
+            return sy[k] / count[k];
+        }
+
+        boolean touch(int a, int b) {
+            return count[Math.min(a, b) * m + Math.max(a, b)] > 0;
+        }
+    }
+
+    Contacts contacts(int[] labels, int m) {
+        Contacts c = new Contacts(m);
+        int n1 = data.n1;
+        for (int e = 0; e < graph.edges; e++) {
+            int p = graph.a[e], q = graph.b[e];
+            if (p >= n1 || q >= n1) {
+                continue;
+            }
+            int fa = labels[p], fb = labels[q];
+            if (fa == fb || fa == 0 || fb == 0) {
+                continue;
+            }
+            int k = Math.min(fa, fb) * m + Math.max(fa, fb);
+            c.count[k]++;
+            c.sx[k] += 0.5 * (data.pose1.x(p) + data.pose1.x(q));
+            c.sy[k] += 0.5 * (data.pose1.y(p) + data.pose1.y(q));
+        }
+        return c;
+    }
+
+    /** The gap of two motions at a contact (x, y) in pose 1, px. */
+    static double gap(RigidTransform a, RigidTransform b, double x, double y) {
+        double apart = Math.hypot(a.applyX(x, y) - b.applyX(x, y), a.applyY(x, y) - b.applyY(x, y));
+        double[] j = RigidTransform.commonPoint(a, b, MIN_TURN);
+        return j == null ? apart : Math.min(apart, Math.hypot(j[0] - x, j[1] - y));
+    }
+
+    /** What a pair with this gap pays. */
+    double pairCost(double gap) {
+        double g = gap / tolerance;
+        return cost * Math.min(1, g * g);
+    }
+
+    boolean joined(double gap) {
+        return gap <= tolerance;
+    }
+
+    /** The term for labels and motions (motion k of label k + 1). */
+    double energy(int[] labels, List<RigidTransform> motions) {
+        int m = motions.size() + 1;
+        Contacts c = contacts(labels, m);
+        double e = 0;
+        for (int a = 1; a < m; a++) {
+            for (int b = a + 1; b < m; b++) {
+                if (c.touch(a, b)) {
+                    e += pairCost(gap(motions.get(a - 1), motions.get(b - 1), c.x(a, b), c.y(a, b)));
+                }
+            }
+        }
+        return e;
+    }
+
+    /**
+     * The motion of a part joined to a parent at (x, y) in pose 1 (thesis
+     * 4.2.6, joint rotation): the parent's motion after a turn about the
+     * joint, the turn that best carries the part's pose-1 nodes onto the
+     * pose-2 hull, in steps of 2 degrees, then of half a degree.
+     */
+    RigidTransform jointRotation(int[] nodes1, RigidTransform parent, double x, double y) {
+        MotionEnergy.Target whole = data.wholeHulls();
+        double best = Double.POSITIVE_INFINITY, bestAngle = 0;
+        for (int step = 0; step < 180; step++) {
+            double angle = Math.toRadians(2 * step);
+            double c = data.cost(parent.after(RigidTransform.rotationAbout(angle, x, y)), nodes1, whole);
+            if (c < best) {
+                best = c;
+                bestAngle = angle;
+            }
+        }
+        double centre = bestAngle;
+        for (int step = -3; step <= 3; step++) {
+            double angle = centre + Math.toRadians(0.5 * step);
+            double c = data.cost(parent.after(RigidTransform.rotationAbout(angle, x, y)), nodes1, whole);
+            if (c < best) {
+                best = c;
+                bestAngle = angle;
+            }
+        }
+        return parent.after(RigidTransform.rotationAbout(bestAngle, x, y));
+    }
+}

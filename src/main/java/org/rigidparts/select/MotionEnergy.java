@@ -1,0 +1,238 @@
+package org.rigidparts.select;
+
+import java.util.Arrays;
+import org.rigidparts.core.CurveDistance;
+import org.rigidparts.core.PointSet;
+import org.rigidparts.core.Procrustes;
+import org.rigidparts.core.RigidTransform;
+
+/**
+ * The data term of the energy: what it costs to say that a point moves with
+ * a rigid motion T (pose 1 to pose 2). A pose-1 point costs its distance,
+ * under T, to the curve of the pose-2 hull; a pose-2 point its distance,
+ * under the inverse of T, to the pose-1 curve. So a part half hidden in one
+ * pose is still explained from the other. The distance is measured in units
+ * of the noise sigma, squared and truncated at {@link #TRUNCATION} sigma: a
+ * point beyond that is unexplained, and costs what the outlier label costs.
+ *
+ * <p>Nodes are numbered as in {@link NeighbourGraph}: pose 1, then pose 2.
+ */
+final class MotionEnergy {
+    /**
+     * Residuals beyond three sigma are treated as unexplained: under Gaussian
+     * noise 0.3 % of a part's own points lie beyond it, so truncating there
+     * loses almost nothing and bounds what a wrong point can cost.
+     */
+    static final double TRUNCATION = 3.0;
+    /**
+     * Steps of a refit, each a correspondence to the curve and Procrustes,
+     * with the distance a correspondence may span, in cutoffs: wide at first,
+     * so that a motion off by more than the cutoff along a straight edge is
+     * still pulled back by the part's corners, then down to the cutoff.
+     */
+    static final double[] REFIT_REACH = {4, 2, 1, 1};
+
+    final PointSet pose1;
+    final PointSet pose2;
+    final CurveDistance curve1;
+    final CurveDistance curve2;
+    final int n1;
+    final int n2;
+    private final double sigma;
+    private final Target whole;
+
+    MotionEnergy(CurveDistance curve1, CurveDistance curve2, double sigma) {
+        this.curve1 = curve1;
+        this.curve2 = curve2;
+        this.pose1 = curve1.points();
+        this.pose2 = curve2.points();
+        this.n1 = pose1.size();
+        this.n2 = pose2.size();
+        this.sigma = sigma;
+        this.whole = new Target(curve1, curve2);
+    }
+
+    int nodes() {
+        return n1 + n2;
+    }
+
+    double sigma() {
+        return sigma;
+    }
+
+    /** The cost of a point no motion explains, and the most any point costs. */
+    double outlierCost() {
+        return TRUNCATION * TRUNCATION;
+    }
+
+    /** The distance in px beyond which a residual is truncated. */
+    double cutoff() {
+        return TRUNCATION * sigma;
+    }
+
+    /**
+     * The curves a motion's points are measured against: the whole hulls, or
+     * only the points that one part holds in each pose, so that a pose-1
+     * point can follow a motion only onto that motion's own pose-2 points
+     * (and the other way); an empty side explains nothing.
+     */
+    static final class Target {
+        final CurveDistance on1;
+        final CurveDistance on2;
+
+        Target(CurveDistance on1, CurveDistance on2) {
+            this.on1 = on1;
+            this.on2 = on2;
+        }
+    }
+
+    Target wholeHulls() {
+        return whole;
+    }
+
+    /** The target of the points flagged in {@code held} (nodes numbered as in {@link #nodes()}). */
+    Target heldBy(boolean[] held) {
+        return new Target(subset(curve1, held, 0, n1), subset(curve2, held, n1, n2));
+    }
+
+    /**
+     * As {@link #heldBy}, on the pose-1 side only: a pose-2 point may follow
+     * a motion only onto its label's pose-1 points, a pose-1 point onto any
+     * of the pose-2 hull. For a move that trusts the pose-1 labels.
+     */
+    Target heldInPose1(boolean[] held) {
+        return new Target(subset(curve1, held, 0, n1), curve2);
+    }
+
+    private static CurveDistance subset(CurveDistance curve, boolean[] held, int offset, int n) {
+        int c = 0;
+        for (int i = 0; i < n; i++) {
+            c += held[offset + i] ? 1 : 0;
+        }
+        if (c == 0) {
+            return null;
+        }
+        if (c == n) {
+            return curve;
+        }
+        int[] members = new int[c];
+        c = 0;
+        for (int i = 0; i < n; i++) {
+            if (held[offset + i]) {
+                members[c++] = i;
+            }
+        }
+        return curve.subset(members);
+    }
+
+    /** Each node's cost under motion t against the whole hulls, into {@code out} (length {@link #nodes()}). */
+    void column(RigidTransform t, double[] out) {
+        column(t, whole, out);
+    }
+
+    /** Each node's cost under motion t against {@code target}. */
+    void column(RigidTransform t, Target target, double[] out) {
+        double cap = cutoff(), s2 = sigma * sigma, top = outlierCost();
+        for (int i = 0; i < n1; i++) {
+            double x = pose1.x(i), y = pose1.y(i);
+            double d = target.on2 == null ? Double.POSITIVE_INFINITY
+                    : target.on2.distanceAtMost(t.applyX(x, y), t.applyY(x, y), cap);
+            out[i] = d <= cap ? Math.min(top, d * d / s2) : top;
+        }
+        RigidTransform back = t.inverse();
+        for (int j = 0; j < n2; j++) {
+            double x = pose2.x(j), y = pose2.y(j);
+            double d = target.on1 == null ? Double.POSITIVE_INFINITY
+                    : target.on1.distanceAtMost(back.applyX(x, y), back.applyY(x, y), cap);
+            out[n1 + j] = d <= cap ? Math.min(top, d * d / s2) : top;
+        }
+    }
+
+    /** The summed cost of some nodes under motion t against {@code target}. */
+    double cost(RigidTransform t, int[] nodes, Target target) {
+        double cap = cutoff(), s2 = sigma * sigma, top = outlierCost(), sum = 0;
+        RigidTransform back = t.inverse();
+        for (int node : nodes) {
+            double d;
+            if (node < n1) {
+                double x = pose1.x(node), y = pose1.y(node);
+                d = target.on2 == null ? Double.POSITIVE_INFINITY
+                        : target.on2.distanceAtMost(t.applyX(x, y), t.applyY(x, y), cap);
+            } else {
+                double x = pose2.x(node - n1), y = pose2.y(node - n1);
+                d = target.on1 == null ? Double.POSITIVE_INFINITY
+                        : target.on1.distanceAtMost(back.applyX(x, y), back.applyY(x, y), cap);
+            }
+            sum += d <= cap ? Math.min(top, d * d / s2) : top;
+        }
+        return sum;
+    }
+
+    double[] column(RigidTransform t, Target target) {
+        double[] out = new double[nodes()];
+        column(t, target, out);
+        return out;
+    }
+
+    double[] column(RigidTransform t) {
+        double[] out = new double[nodes()];
+        column(t, out);
+        return out;
+    }
+
+    /**
+     * The motion refitted to some nodes (ascending): each within the cutoff
+     * is paired with its foot on the other pose's curve (a pose-2 point with
+     * the foot of its pre-image on pose 1), and Procrustes fits those pairs;
+     * repeated at the reaches of {@link #REFIT_REACH}. The start comes back
+     * when fewer than two nodes are within reach.
+     */
+    RigidTransform refit(int[] nodes, RigidTransform start, Target target) {
+        int count = nodes.length;
+        double[] ax = new double[count], ay = new double[count], bx = new double[count], by = new double[count];
+        double[] w = new double[count];
+        double[] foot = new double[2];
+        RigidTransform t = start;
+        for (double reach : REFIT_REACH) {
+            double cap = reach * cutoff();
+            int m = 0;
+            RigidTransform back = t.inverse();
+            for (int node : nodes) {
+                if (node < n1) {
+                    double x = pose1.x(node), y = pose1.y(node);
+                    if (within(target.on2, t.applyX(x, y), t.applyY(x, y), cap, foot)) {
+                        ax[m] = x;
+                        ay[m] = y;
+                        bx[m] = foot[0];
+                        by[m] = foot[1];
+                        m++;
+                    }
+                } else {
+                    double x = pose2.x(node - n1), y = pose2.y(node - n1);
+                    if (within(target.on1, back.applyX(x, y), back.applyY(x, y), cap, foot)) {
+                        ax[m] = foot[0];
+                        ay[m] = foot[1];
+                        bx[m] = x;
+                        by[m] = y;
+                        m++;
+                    }
+                }
+            }
+            if (m < 2) {
+                return t;
+            }
+            Arrays.fill(w, 0, m, 1.0);
+            t = Procrustes.fitWeighted(ax, ay, bx, by, w, m);
+        }
+        return t;
+    }
+
+    /** Whether the curve passes within {@code cap} of (x, y); its foot is then in {@code foot}. */
+    private static boolean within(CurveDistance curve, double x, double y, double cap, double[] foot) {
+        if (curve == null || curve.footWithin(x, y, cap, foot) < 0) {
+            return false;
+        }
+        double dx = foot[0] - x, dy = foot[1] - y;
+        return dx * dx + dy * dy <= cap * cap;
+    }
+}

@@ -1,0 +1,413 @@
+package org.rigidparts.select;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.List;
+import org.rigidparts.core.Deadline;
+import org.rigidparts.core.RigidTransform;
+
+/**
+ * Multi-model fitting of rigid motions to the points of both poses, with one
+ * energy: the data term of {@link MotionEnergy}, a Potts term on the
+ * {@link NeighbourGraph}, and a cost per motion in use. In the manner of
+ * PEARL (Isack and Boykov, IJCV 2012) with label costs (Delong et al., IJCV
+ * 2012): motions are chosen greedily from the proposals, then the energy is
+ * lowered by moves: expansion moves on the labels, a refit of each motion to
+ * its points, merges of two motions into one refitted to both (which is what
+ * joins the fragments of one part along a straight edge, whose motions
+ * differ by noise), and drops of motions that do not pay their cost; points
+ * that stay unexplained ask the proposer for more. Label 0 is the outlier.
+ */
+final class MotionSelection {
+    /** Rounds of expansion, refit, merge and drop at most. */
+    static final int MAX_ROUNDS = 8;
+    /** Expansion cycles per round at most. */
+    static final int MAX_CYCLES = 3;
+    /** Motions chosen at most, so that one pair cannot make the labelling slow. */
+    static final int MAX_MOTIONS = 40;
+
+    /** Where more proposals come from, for the nodes that no motion explains yet. */
+    interface Proposer {
+        List<RigidTransform> propose(boolean[] unexplained);
+    }
+
+    /** The outcome: per node a label (0 = outlier), and the motion of each label from 1. */
+    static final class Result {
+        final int[] labels;
+        final RigidTransform[] motions;
+        final double energy;
+        final int rounds;
+
+        Result(int[] labels, RigidTransform[] motions, double energy, int rounds) {
+            this.labels = labels;
+            this.motions = motions;
+            this.energy = energy;
+            this.rounds = rounds;
+        }
+    }
+
+    final MotionEnergy data;
+    final NeighbourGraph graph;
+    /** Pairs of points within a limb's width: the parts they join are tried as one (see mergeBest). */
+    final NeighbourGraph nearby;
+    final double labelCost;
+    final int minNodes;
+    private final int minPart1;
+    private final int minPart2;
+    final Deadline deadline;
+    final List<RigidTransform> motions = new ArrayList<>();
+    /** Per motion, each node's cost against the points its label holds (see restrict). */
+    final List<double[]> columns = new ArrayList<>();
+    /** Per motion, each node's cost against the whole hulls. */
+    final List<double[]> wholes = new ArrayList<>();
+    int[] labels;
+
+    /**
+     * @param labelCost what a motion in use costs, in the data term's units (squared sigmas)
+     * @param minPart1 fewest pose-1 points of a part ({@code minPart2}: pose 2); fewer unexplained
+     *        nodes than both together are not worth asking the proposer about
+     */
+    /** The kinematic term, or null for none. */
+    private final Kinematics kinematics;
+
+    MotionSelection(MotionEnergy data, NeighbourGraph graph, NeighbourGraph nearby, double labelCost, int minPart1,
+            int minPart2, Deadline deadline, Kinematics kinematics) {
+        this.minPart1 = minPart1;
+        this.minPart2 = minPart2;
+        this.kinematics = kinematics;
+        this.data = data;
+        this.graph = graph;
+        this.nearby = nearby;
+        this.labelCost = labelCost;
+        this.minNodes = minPart1 + minPart2;
+        this.deadline = deadline;
+    }
+
+    Result run(List<RigidTransform> proposals, Proposer proposer) {
+        int n = data.nodes();
+        labels = new int[n];
+        double[] current = new double[n];
+        Arrays.fill(current, data.outlierCost());
+        addGreedily(proposals, current);
+        labels = cheapest();
+        double energy = Double.POSITIVE_INFINITY;
+        int round = 0;
+        while (round < MAX_ROUNDS && !deadline.reached()) {
+            round++;
+            PottsLabelling l = labelling();
+            l.expandAll(MAX_CYCLES, 1e-6);
+            labels = l.label;
+            restrict();
+            l = labelling();
+            l.expandAll(MAX_CYCLES, 1e-6);
+            labels = l.label;
+            refitAll();
+            boolean moved = kinematics != null && KinematicMove.apply(this, kinematics);
+            dropUnpaid();
+            MergeMove.all(this);
+            dropUnpaid();
+            compact();
+            double now = energy();
+            boolean asked = false;
+            if (proposer != null && motions.size() < MAX_MOTIONS) {
+                boolean[] open = unexplained();
+                if (count(open) >= minNodes) {
+                    int before = motions.size();
+                    addGreedily(proposer.propose(open), dataCosts());
+                    asked = motions.size() > before;
+                }
+            }
+            if (!asked && !moved && energy - now < 1e-6 * Math.abs(now)) {
+                energy = now;
+                break;
+            }
+            energy = now;
+        }
+        RigidTransform[] out = new RigidTransform[motions.size() + 1];
+        out[0] = RigidTransform.IDENTITY;
+        for (int k = 0; k < motions.size(); k++) {
+            out[k + 1] = motions.get(k);
+        }
+        return new Result(labels.clone(), out, energy(), round);
+    }
+
+    /** The whole energy: data, Potts, and the cost of each motion that labels a node. */
+    double energy() {
+        PottsLabelling l = labelling();
+        boolean[] used = new boolean[motions.size() + 1];
+        for (int f : labels) {
+            used[f] = true;
+        }
+        int k = 0;
+        for (int m = 1; m < used.length; m++) {
+            k += used[m] ? 1 : 0;
+        }
+        return l.energy() + labelCost * k + (kinematics == null ? 0 : kinematics.energy(labels, motions));
+    }
+
+    /**
+     * Adds proposals one at a time while the best one lowers the data cost by
+     * more than it costs (facility location, greedy); {@code current} holds
+     * each node's data cost so far and is updated.
+     */
+    private void addGreedily(List<RigidTransform> proposals, double[] current) {
+        int n = current.length;
+        List<double[]> cols = new ArrayList<>();
+        for (RigidTransform t : proposals) {
+            cols.add(data.column(t));
+        }
+        boolean[] taken = new boolean[cols.size()];
+        while (motions.size() < MAX_MOTIONS) {
+            int best = -1;
+            double bestGain = labelCost;
+            for (int p = 0; p < cols.size(); p++) {
+                if (taken[p]) {
+                    continue;
+                }
+                double[] c = cols.get(p);
+                double gain = 0;
+                for (int i = 0; i < n; i++) {
+                    if (c[i] < current[i]) {
+                        gain += current[i] - c[i];
+                    }
+                }
+                if (gain > bestGain) {
+                    bestGain = gain;
+                    best = p;
+                }
+            }
+            if (best < 0) {
+                return;
+            }
+            taken[best] = true;
+            double[] c = cols.get(best);
+            for (int i = 0; i < n; i++) {
+                current[i] = Math.min(current[i], c[i]);
+            }
+            motions.add(proposals.get(best));
+            columns.add(c);
+            wholes.add(c);
+        }
+    }
+
+    /** Each node's cheapest label by its data cost alone. */
+    private int[] cheapest() {
+        int n = data.nodes();
+        int[] out = new int[n];
+        double[] best = new double[n];
+        Arrays.fill(best, data.outlierCost());
+        for (int k = 0; k < columns.size(); k++) {
+            double[] c = columns.get(k);
+            for (int i = 0; i < n; i++) {
+                if (c[i] < best[i]) {
+                    best[i] = c[i];
+                    out[i] = k + 1;
+                }
+            }
+        }
+        return out;
+    }
+
+    private PottsLabelling labelling() {
+        return labelling(columns);
+    }
+
+    PottsLabelling labelling(List<double[]> costs) {
+        return labelling(costs, labels);
+    }
+
+    PottsLabelling labelling(List<double[]> costs, int[] start) {
+        int n = data.nodes(), m = motions.size() + 1;
+        double[] cost = new double[n * m];
+        double outlier = data.outlierCost();
+        for (int i = 0; i < n; i++) {
+            cost[i * m] = outlier;
+        }
+        for (int k = 1; k < m; k++) {
+            double[] c = costs.get(k - 1);
+            for (int i = 0; i < n; i++) {
+                cost[i * m + k] = c[i];
+            }
+        }
+        return new PottsLabelling(graph, m, cost, start);
+    }
+
+    double[] dataCosts() {
+        int n = data.nodes();
+        double[] out = new double[n];
+        for (int i = 0; i < n; i++) {
+            out[i] = labels[i] == 0 ? data.outlierCost() : columns.get(labels[i] - 1)[i];
+        }
+        return out;
+    }
+
+    int[] membersOf(int k) {
+        int c = 0;
+        for (int f : labels) {
+            c += f == k ? 1 : 0;
+        }
+        int[] out = new int[c];
+        c = 0;
+        for (int i = 0; i < labels.length; i++) {
+            if (labels[i] == k) {
+                out[c++] = i;
+            }
+        }
+        return out;
+    }
+
+    /** The nodes labelled a or b, or unexplained (label 0), which either may claim. */
+    private boolean[] held(int a, int b) {
+        return held(labels, a, b);
+    }
+
+    static boolean[] held(int[] labels, int a, int b) {
+        boolean[] out = new boolean[labels.length];
+        for (int i = 0; i < labels.length; i++) {
+            int f = labels[i];
+            out[i] = f == 0 || f == a || f == b;
+        }
+        return out;
+    }
+
+    /**
+     * Each motion's costs measured against the points its label holds in the
+     * other pose (and the unexplained ones) instead of the whole hulls: a
+     * motion then explains a point only if it carries it onto its own part,
+     * which no chance alignment with another part's outline survives.
+     */
+    private void restrict() {
+        for (int k = 1; k <= motions.size(); k++) {
+            columns.set(k - 1, data.column(motions.get(k - 1), data.heldBy(held(k, k))));
+        }
+    }
+
+    /** Refits each motion to its own nodes, kept where it lowers their data cost. */
+    private void refitAll() {
+        for (int k = 1; k <= motions.size(); k++) {
+            int[] member = membersOf(k);
+            if (member.length < 2) {
+                continue;
+            }
+            MotionEnergy.Target target = data.heldBy(held(k, k));
+            RigidTransform t = data.refit(member, motions.get(k - 1), target);
+            double[] c = data.column(t, target);
+            if (sum(c, member) < sum(columns.get(k - 1), member)) {
+                motions.set(k - 1, t);
+                columns.set(k - 1, c);
+                wholes.set(k - 1, data.column(t));
+            }
+        }
+    }
+
+    /**
+     * Drops each motion with fewer than the fewest points of a part in
+     * either pose, and then, smallest first, each whose nodes are better off with
+     * their best other label (chosen node by node against the neighbours'
+     * labels at the time) once its label cost is saved.
+     */
+    private void dropUnpaid() {
+        int m = motions.size() + 1;
+        // judged against the whole hulls, as merges are: when two alike parts trade halves, no
+        // label holds the images of a dropped one's points until the next restriction
+        PottsLabelling l = labelling(wholes);
+        int[] sizes = new int[m], sizes1 = new int[m];
+        for (int i = 0; i < labels.length; i++) {
+            sizes[labels[i]]++;
+            sizes1[labels[i]] += i < data.n1 ? 1 : 0;
+        }
+        Integer[] order = new Integer[m - 1];
+        for (int k = 1; k < m; k++) {
+            order[k - 1] = k;
+        }
+        Arrays.sort(order, (x, y) -> Integer.compare(sizes[x], sizes[y]));
+        for (int k : order) {
+            if (sizes[k] == 0) {
+                continue;
+            }
+            // a part must be seen in both poses with the points a part needs at least
+            boolean tooSmall = sizes1[k] < minPart1 || sizes[k] - sizes1[k] < minPart2;
+            int[] before = l.label.clone();
+            double delta = -labelCost;
+            for (int i = 0; i < l.nodes; i++) {
+                if (l.label[i] != k) {
+                    continue;
+                }
+                double old = l.cost(i, k) + l.smoothCost(i, k);
+                int bestLabel = 0;
+                double best = Double.POSITIVE_INFINITY;
+                for (int f = 0; f < m; f++) {
+                    if (f != k) {
+                        double c = l.cost(i, f) + l.smoothCost(i, f);
+                        if (c < best) {
+                            best = c;
+                            bestLabel = f;
+                        }
+                    }
+                }
+                l.label[i] = bestLabel;
+                delta += best - old;
+            }
+            if (delta >= 0 && !tooSmall) {
+                System.arraycopy(before, 0, l.label, 0, l.nodes);
+            }
+        }
+        labels = l.label;
+    }
+
+    /** Removes motions that label no node, renumbering the rest in order. */
+    private void compact() {
+        int m = motions.size() + 1;
+        int[] sizes = new int[m];
+        for (int f : labels) {
+            sizes[f]++;
+        }
+        int[] renumber = new int[m];
+        List<RigidTransform> keptMotions = new ArrayList<>();
+        List<double[]> keptColumns = new ArrayList<>(), keptWholes = new ArrayList<>();
+        for (int k = 1; k < m; k++) {
+            if (sizes[k] > 0) {
+                keptMotions.add(motions.get(k - 1));
+                keptColumns.add(columns.get(k - 1));
+                keptWholes.add(wholes.get(k - 1));
+                renumber[k] = keptMotions.size();
+            }
+        }
+        motions.clear();
+        motions.addAll(keptMotions);
+        columns.clear();
+        columns.addAll(keptColumns);
+        wholes.clear();
+        wholes.addAll(keptWholes);
+        for (int i = 0; i < labels.length; i++) {
+            labels[i] = renumber[labels[i]];
+        }
+    }
+
+    /** The nodes whose own label leaves them at the outlier's cost. */
+    private boolean[] unexplained() {
+        double[] c = dataCosts();
+        boolean[] out = new boolean[c.length];
+        double top = data.outlierCost();
+        for (int i = 0; i < c.length; i++) {
+            out[i] = c[i] >= top;
+        }
+        return out;
+    }
+
+    private static int count(boolean[] b) {
+        int c = 0;
+        for (boolean x : b) {
+            c += x ? 1 : 0;
+        }
+        return c;
+    }
+
+    static double sum(double[] values, int[] nodes) {
+        double s = 0;
+        for (int i : nodes) {
+            s += values[i];
+        }
+        return s;
+    }
+}

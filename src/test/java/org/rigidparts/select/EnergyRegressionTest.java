@@ -1,0 +1,51 @@
+package org.rigidparts.select;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.File;
+import org.junit.jupiter.api.Test;
+import org.rigidparts.Method;
+import org.rigidparts.TestFiles;
+import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.eval.Benchmark;
+import org.rigidparts.eval.Score;
+import org.rigidparts.imagej.CaseFiles;
+
+/**
+ * The energy method on the 20 committed cases, with the default parameters.
+ * It is still behind the feature method (docs/benchmarks.md), so this holds
+ * what it measured, just under: 11 of 20 right (true part count, accuracy
+ * at least 0.90) and a mean accuracy of 0.889; every chain and lamp right.
+ * Runs are deterministic.
+ */
+class EnergyRegressionTest {
+    private static final String[] CASES = {"chain2-dense", "chain2-traced", "chain3-dense", "chain3-traced",
+        "lamp-dense", "lamp-traced", "puppet-arms-dense", "puppet-arms-traced", "puppet-legs-dense",
+        "puppet-legs-traced", "puppet-near-dense", "puppet-near-traced", "puppet-noise-dense", "puppet-noise-traced",
+        "puppet-rotated-dense", "puppet-rotated-traced", "puppet-strong-dense", "puppet-strong-traced",
+        "puppet-touch-dense", "puppet-touch-traced"};
+
+    @Test
+    void energyMethodOnTestDataHoldsItsMeasuredFloor() {
+        int right = 0;
+        double sum = 0;
+        StringBuilder wrong = new StringBuilder();
+        for (String name : CASES) {
+            CaseFiles c = CaseFiles.read(new File(TestFiles.testData(), name + ".tif"));
+            Score s = Benchmark.score(name, c.points(1), c.points(2), c.truth(), Method.ENERGY,
+                    SegmentationOptions.defaults());
+            boolean ok = s.trueParts() == s.predictedParts() && s.accuracy() >= 0.90;
+            right += ok ? 1 : 0;
+            sum += s.accuracy();
+            if (!ok) {
+                wrong.append(' ').append(name);
+            }
+            if (!name.startsWith("puppet")) {
+                assertTrue(ok, name + ": " + s.predictedParts() + " parts of " + s.trueParts() + ", accuracy "
+                        + s.accuracy());
+            }
+        }
+        assertTrue(right >= 11, right + " of 20 right; wrong:" + wrong);
+        assertTrue(sum / CASES.length >= 0.885, "mean accuracy " + sum / CASES.length);
+    }
+}
