@@ -118,7 +118,8 @@ public final class EnergySegmentation {
             for (int m = 1; m < k; m++) {
                 order[m - 1] = m;
             }
-            Arrays.sort(order, (a, b) -> size[b] != size[a] ? Integer.compare(size[b], size[a]) : Integer.compare(a, b));
+            Arrays.sort(order, (a, b) -> size[b] != size[a] ? Integer.compare(size[b], size[a])
+                    : Integer.compare(a, b));
             int[] renumber = new int[k];
             int parts = 0;
             motions = new RigidTransform[k];

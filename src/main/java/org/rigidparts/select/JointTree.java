@@ -1,8 +1,8 @@
 package org.rigidparts.select;
 
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.List;
+import org.rigidparts.core.IntList;
 import org.rigidparts.core.Joint;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.PreparedPair;
@@ -80,20 +80,9 @@ final class JointTree {
         double[] contact = {sx / c, sy / c};
         RigidTransform ta = reading.motions[a], tb = reading.motions[b];
         int small = reading.parts.get(a - 1).pointsInPose1() <= reading.parts.get(b - 1).pointsInPose1() ? a : b;
-        double reach = PreparedPair.gyration(o1.subset(members(reading.labels1, small)));
+        double reach = PreparedPair.gyration(o1.subset(IntList.indicesOf(reading.labels1, small)));
         double[] pivot = JointEstimator.pivot(ta, tb, contact, reach);
         double[] at = pivot != null ? pivot : contact;
         return new Joint(id, a, b, at[0], at[1], tb.applyX(at[0], at[1]), tb.applyY(at[0], at[1]));
-    }
-
-    private static int[] members(int[] labels, int part) {
-        int[] out = new int[labels.length];
-        int m = 0;
-        for (int i = 0; i < labels.length; i++) {
-            if (labels[i] == part) {
-                out[m++] = i;
-            }
-        }
-        return Arrays.copyOf(out, m);
     }
 }

@@ -4,6 +4,7 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
+import org.rigidparts.core.IntList;
 import org.rigidparts.core.RigidTransform;
 
 /**
@@ -52,7 +53,7 @@ final class KinematicMove {
                 }
             }
         }
-        double energy = energy(s, kin, s.labelling(s.columns), s.motions);
+        double energy = s.energy(s.labelling(s.columns), s.motions);
         boolean[] broken = new boolean[m];
         for (int u : order) {
             int p = parent[u];
@@ -63,17 +64,18 @@ final class KinematicMove {
         // once, since either alone leaves its new images held by the other
         List<RigidTransform> moved = new ArrayList<>(s.motions);
         boolean[] changed = new boolean[m];
+        int[] labels1 = Arrays.copyOf(s.labels, n1);
         for (int v : order) {
             int pv = parent[v];
             if (v != root && (broken[v] || changed[pv]) && contacts.touch(pv, v)) {
-                moved.set(v - 1, kin.jointRotation(nodes1(s.labels, v, n1), moved.get(pv - 1), contacts.x(pv, v),
-                        contacts.y(pv, v)));
+                moved.set(v - 1, kin.jointRotation(IntList.indicesOf(labels1, v), moved.get(pv - 1),
+                        contacts.x(pv, v), contacts.y(pv, v)));
                 changed[v] = true;
             }
         }
         // tried even when no joint is broken: the labelling that trusts pose 1 may lower the
         // energy by itself
-        return !s.deadline.reached() && trial(s, kin, moved, m, energy);
+        return !s.deadline.reached() && trial(s, moved, m, energy);
     }
 
     /**
@@ -82,8 +84,7 @@ final class KinematicMove {
      * only), then as every round does; keeps the result when the energy
      * falls below {@code current}, and says whether it did.
      */
-    private static boolean trial(MotionSelection s, Kinematics kin, List<RigidTransform> moved, int m,
-            double current) {
+    private static boolean trial(MotionSelection s, List<RigidTransform> moved, int m, double current) {
         List<double[]> first = new ArrayList<>();
         for (int k = 1; k < m; k++) {
             first.add(s.data.column(moved.get(k - 1), s.data.heldInPose1(MotionSelection.held(s.labels, k, k))));
@@ -96,7 +97,7 @@ final class KinematicMove {
         }
         PottsLabelling trial = s.labelling(held, l.label);
         trial.expandAll(MotionSelection.MAX_CYCLES, 1e-6);
-        if (energy(s, kin, trial, moved) >= current) {
+        if (s.energy(trial, moved) >= current) {
             return false;
         }
         s.motions.clear();
@@ -111,34 +112,4 @@ final class KinematicMove {
         return true;
     }
 
-    private static double energy(MotionSelection s, Kinematics kin, PottsLabelling l, List<RigidTransform> motions) {
-        return l.energy() + s.labelCost * used(l.label, motions.size() + 1) + kin.energy(l.label, motions);
-    }
-
-    static int used(int[] labels, int m) {
-        boolean[] u = new boolean[m];
-        for (int f : labels) {
-            u[f] = true;
-        }
-        int k = 0;
-        for (int f = 1; f < m; f++) {
-            k += u[f] ? 1 : 0;
-        }
-        return k;
-    }
-
-    private static int[] nodes1(int[] labels, int k, int n1) {
-        int c = 0;
-        for (int i = 0; i < n1; i++) {
-            c += labels[i] == k ? 1 : 0;
-        }
-        int[] out = new int[c];
-        c = 0;
-        for (int i = 0; i < n1; i++) {
-            if (labels[i] == k) {
-                out[c++] = i;
-            }
-        }
-        return out;
-    }
 }

@@ -132,40 +132,35 @@ final class MotionEnergy {
 
     /** Each node's cost under motion t against {@code target}. */
     void column(RigidTransform t, Target target, double[] out) {
-        double cap = cutoff(), s2 = sigma * sigma, top = outlierCost();
-        for (int i = 0; i < n1; i++) {
-            double x = pose1.x(i), y = pose1.y(i);
-            double d = target.on2 == null ? Double.POSITIVE_INFINITY
-                    : target.on2.distanceAtMost(t.applyX(x, y), t.applyY(x, y), cap);
-            out[i] = d <= cap ? Math.min(top, d * d / s2) : top;
-        }
         RigidTransform back = t.inverse();
-        for (int j = 0; j < n2; j++) {
-            double x = pose2.x(j), y = pose2.y(j);
-            double d = target.on1 == null ? Double.POSITIVE_INFINITY
-                    : target.on1.distanceAtMost(back.applyX(x, y), back.applyY(x, y), cap);
-            out[n1 + j] = d <= cap ? Math.min(top, d * d / s2) : top;
+        for (int node = 0; node < out.length; node++) {
+            out[node] = nodeCost(t, back, node, target);
         }
     }
 
     /** The summed cost of some nodes under motion t against {@code target}. */
     double cost(RigidTransform t, int[] nodes, Target target) {
-        double cap = cutoff(), s2 = sigma * sigma, top = outlierCost(), sum = 0;
         RigidTransform back = t.inverse();
+        double sum = 0;
         for (int node : nodes) {
-            double d;
-            if (node < n1) {
-                double x = pose1.x(node), y = pose1.y(node);
-                d = target.on2 == null ? Double.POSITIVE_INFINITY
-                        : target.on2.distanceAtMost(t.applyX(x, y), t.applyY(x, y), cap);
-            } else {
-                double x = pose2.x(node - n1), y = pose2.y(node - n1);
-                d = target.on1 == null ? Double.POSITIVE_INFINITY
-                        : target.on1.distanceAtMost(back.applyX(x, y), back.applyY(x, y), cap);
-            }
-            sum += d <= cap ? Math.min(top, d * d / s2) : top;
+            sum += nodeCost(t, back, node, target);
         }
         return sum;
+    }
+
+    /** One node's cost under t (whose inverse is {@code back}). */
+    private double nodeCost(RigidTransform t, RigidTransform back, int node, Target target) {
+        double cap = cutoff(), d;
+        if (node < n1) {
+            double x = pose1.x(node), y = pose1.y(node);
+            d = target.on2 == null ? Double.POSITIVE_INFINITY
+                    : target.on2.distanceAtMost(t.applyX(x, y), t.applyY(x, y), cap);
+        } else {
+            double x = pose2.x(node - n1), y = pose2.y(node - n1);
+            d = target.on1 == null ? Double.POSITIVE_INFINITY
+                    : target.on1.distanceAtMost(back.applyX(x, y), back.applyY(x, y), cap);
+        }
+        return d <= cap ? Math.min(outlierCost(), d * d / (sigma * sigma)) : outlierCost();
     }
 
     double[] column(RigidTransform t, Target target) {

@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
 import org.rigidparts.core.Deadline;
+import org.rigidparts.core.IntList;
 import org.rigidparts.core.RigidTransform;
 
 /**
@@ -133,16 +134,20 @@ final class MotionSelection {
 
     /** The whole energy: data, Potts, and the cost of each motion that labels a node. */
     double energy() {
-        PottsLabelling l = labelling();
-        boolean[] used = new boolean[motions.size() + 1];
-        for (int f : labels) {
+        return energy(labelling(), motions);
+    }
+
+    /** The whole energy of labelling l with these motions (motion k of label k + 1). */
+    double energy(PottsLabelling l, List<RigidTransform> with) {
+        boolean[] used = new boolean[with.size() + 1];
+        for (int f : l.label) {
             used[f] = true;
         }
         int k = 0;
         for (int m = 1; m < used.length; m++) {
             k += used[m] ? 1 : 0;
         }
-        return l.energy() + labelCost * k + (kinematics == null ? 0 : kinematics.energy(labels, motions));
+        return l.energy() + labelCost * k + (kinematics == null ? 0 : kinematics.energy(l.label, with));
     }
 
     /**
@@ -242,18 +247,7 @@ final class MotionSelection {
     }
 
     int[] membersOf(int k) {
-        int c = 0;
-        for (int f : labels) {
-            c += f == k ? 1 : 0;
-        }
-        int[] out = new int[c];
-        c = 0;
-        for (int i = 0; i < labels.length; i++) {
-            if (labels[i] == k) {
-                out[c++] = i;
-            }
-        }
-        return out;
+        return IntList.indicesOf(labels, k);
     }
 
     /** The nodes labelled a or b, or unexplained (label 0), which either may claim. */
