@@ -90,13 +90,13 @@ final class KinematicMove {
             first.add(s.data.column(moved.get(k - 1), s.data.heldInPose1(MotionSelection.held(s.labels, k, k))));
         }
         PottsLabelling l = s.labelling(first);
-        l.expandAll(MotionSelection.MAX_CYCLES, 1e-6);
+        l.expandAll(MotionSelection.MAX_CYCLES, 1e-6, s.deadline);
         List<double[]> held = new ArrayList<>();
         for (int k = 1; k < m; k++) {
             held.add(s.data.column(moved.get(k - 1), s.data.heldBy(MotionSelection.held(l.label, k, k))));
         }
         PottsLabelling trial = s.labelling(held, l.label);
-        trial.expandAll(MotionSelection.MAX_CYCLES, 1e-6);
+        trial.expandAll(MotionSelection.MAX_CYCLES, 1e-6, s.deadline);
         if (s.energy(trial, moved) >= current) {
             return false;
         }

@@ -96,21 +96,22 @@ final class MotionSelection {
         while (round < MAX_ROUNDS && !deadline.reached()) {
             round++;
             PottsLabelling l = labelling();
-            l.expandAll(MAX_CYCLES, 1e-6);
+            l.expandAll(MAX_CYCLES, 1e-6, deadline);
             labels = l.label;
             restrict();
             l = labelling();
-            l.expandAll(MAX_CYCLES, 1e-6);
+            l.expandAll(MAX_CYCLES, 1e-6, deadline);
             labels = l.label;
             refitAll();
-            boolean moved = kinematics != null && KinematicMove.apply(this, kinematics);
+            // past the time limit the round still cleans up (drops, merges check it themselves)
+            boolean moved = kinematics != null && !deadline.reached() && KinematicMove.apply(this, kinematics);
             dropUnpaid();
             MergeMove.all(this);
             dropUnpaid();
             compact();
             double now = energy();
             boolean asked = false;
-            if (proposer != null && motions.size() < MAX_MOTIONS) {
+            if (proposer != null && motions.size() < MAX_MOTIONS && !deadline.reached()) {
                 boolean[] open = unexplained();
                 if (count(open) >= minNodes) {
                     int before = motions.size();

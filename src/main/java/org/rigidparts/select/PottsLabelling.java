@@ -1,5 +1,7 @@
 package org.rigidparts.select;
 
+import org.rigidparts.core.Deadline;
+
 /**
  * A labelling of graph nodes that minimises the sum of per-node label costs
  * plus a Potts cost on every edge whose two ends differ. Minimised by
@@ -125,12 +127,15 @@ final class PottsLabelling {
     /**
      * Expansion moves over all labels, cycle after cycle, until a cycle
      * lowers the energy by less than {@code tolerance} or {@code maxCycles}
-     * have run.
+     * have run; or until {@code deadline}, checked between two moves.
      */
-    void expandAll(int maxCycles, double tolerance) {
+    void expandAll(int maxCycles, double tolerance, Deadline deadline) {
         double e = energy();
         for (int cycle = 0; cycle < maxCycles; cycle++) {
             for (int k = 0; k < labels; k++) {
+                if (deadline.reached()) {
+                    return;
+                }
                 int[] before = label.clone();
                 double eb = energy();
                 if (expand(k) && energy() > eb) {

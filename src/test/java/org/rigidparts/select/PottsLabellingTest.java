@@ -53,7 +53,7 @@ class PottsLabellingTest {
     /** Expansion from all nodes on label 0, until a cycle changes nothing. */
     private static PottsLabelling expanded(NeighbourGraph g, int labels, double[] cost) {
         PottsLabelling l = new PottsLabelling(g, labels, cost, new int[g.nodes]);
-        l.expandAll(10, 0);
+        l.expandAll(10, 0, org.rigidparts.core.Deadline.NONE);
         return l;
     }
 
