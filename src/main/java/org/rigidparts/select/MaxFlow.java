@@ -102,6 +102,10 @@ final class MaxFlow {
         level[source] = 0;
         while (qh < qt) {
             int u = queue[qh++];
+            if (level[sink] >= 0 && level[u] >= level[sink]) {
+                // nodes at the sink's depth or deeper lie on no shortest path to it
+                break;
+            }
             for (int a = head[u]; a >= 0; a = next[a]) {
                 int v = to[a];
                 if (level[v] < 0 && cap[a] > EPS) {
