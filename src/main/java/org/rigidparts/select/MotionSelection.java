@@ -10,14 +10,16 @@ import org.rigidparts.core.RigidTransform;
 /**
  * Multi-model fitting of rigid motions to the points of both poses, with one
  * energy: the data term of {@link MotionEnergy}, a Potts term on the
- * {@link NeighbourGraph}, and a cost per motion in use. In the manner of
+ * {@link NeighbourGraph}, a cost per motion in use and, when given, the
+ * joint term of {@link Kinematics}. In the manner of
  * PEARL (Isack and Boykov, IJCV 2012) with label costs (Delong et al., IJCV
  * 2012): motions are chosen greedily from the proposals, then the energy is
  * lowered by moves: expansion moves on the labels, a refit of each motion to
  * its points, merges of two motions into one refitted to both (which is what
  * joins the fragments of one part along a straight edge, whose motions
- * differ by noise), and drops of motions that do not pay their cost; points
- * that stay unexplained ask the proposer for more. Label 0 is the outlier.
+ * differ by noise), drops of motions that do not pay their cost, and the
+ * kinematic move; points that stay unexplained ask the proposer for more.
+ * Label 0 is the outlier.
  */
 final class MotionSelection {
     /** Rounds of expansion, refit, merge and drop at most. */
@@ -269,7 +271,7 @@ final class MotionSelection {
      * Each motion's costs measured against the points its label holds in the
      * other pose (and the unexplained ones) instead of the whole hulls: a
      * motion then explains a point only if it carries it onto its own part,
-     * which no chance alignment with another part's outline survives.
+     * which most chance alignments with another part's outline do not survive.
      */
     private void restrict() {
         for (int k = 1; k <= motions.size(); k++) {
