@@ -24,7 +24,8 @@ final class JointTree {
     final int unlinkedSets;
 
     JointTree(PointSet o1, NeighbourGraph graph, EnergySegmentation.Reading reading) {
-        int parts = reading.parts.size(), n1 = o1.size();
+        int parts = reading.parts.size();
+        Kinematics.Contacts contacts = Kinematics.Contacts.of(graph, o1, reading.labels1, parts + 1);
         List<int[]> links = new ArrayList<>();
         for (int a = 1; a <= parts; a++) {
             for (int b = a + 1; b <= parts; b++) {
@@ -48,7 +49,7 @@ final class JointTree {
             }
             root[ra] = rb;
             sets--;
-            joints.add(place(joints.size() + 1, a, b, o1, n1, graph, reading));
+            joints.add(place(joints.size() + 1, a, b, o1, contacts, reading));
         }
         unlinkedSets = Math.max(0, sets - 1);
     }
@@ -61,23 +62,9 @@ final class JointTree {
         return p;
     }
 
-    private static Joint place(int id, int a, int b, PointSet o1, int n1, NeighbourGraph graph,
+    private static Joint place(int id, int a, int b, PointSet o1, Kinematics.Contacts contacts,
             EnergySegmentation.Reading reading) {
-        double sx = 0, sy = 0;
-        int c = 0;
-        for (int e = 0; e < graph.edges; e++) {
-            int p = graph.a[e], q = graph.b[e];
-            if (p >= n1 || q >= n1) {
-                continue;
-            }
-            int fp = reading.labels1[p], fq = reading.labels1[q];
-            if ((fp == a && fq == b) || (fp == b && fq == a)) {
-                sx += o1.x(p) + o1.x(q);
-                sy += o1.y(p) + o1.y(q);
-                c += 2;
-            }
-        }
-        double[] contact = {sx / c, sy / c};
+        double[] contact = {contacts.x(a, b), contacts.y(a, b)};
         RigidTransform ta = reading.motions[a], tb = reading.motions[b];
         int small = reading.parts.get(a - 1).pointsInPose1() <= reading.parts.get(b - 1).pointsInPose1() ? a : b;
         double reach = PreparedPair.gyration(o1.subset(IntList.indicesOf(reading.labels1, small)));

@@ -1,6 +1,7 @@
 package org.rigidparts.select;
 
 import java.util.List;
+import org.rigidparts.core.PointSet;
 import org.rigidparts.core.RigidTransform;
 
 /**
@@ -57,26 +58,34 @@ final class Kinematics {
         boolean touch(int a, int b) {
             return count[Math.min(a, b) * m + Math.max(a, b)] > 0;
         }
+
+        /**
+         * The contacts of labels 1..m-1 over the graph's pose-1 edges;
+         * {@code labels} is indexed by node, and only its pose-1 nodes are read.
+         */
+        static Contacts of(NeighbourGraph graph, PointSet pose1, int[] labels, int m) {
+            Contacts c = new Contacts(m);
+            int n1 = pose1.size();
+            for (int e = 0; e < graph.edges; e++) {
+                int p = graph.a[e], q = graph.b[e];
+                if (p >= n1 || q >= n1) {
+                    continue;
+                }
+                int fa = labels[p], fb = labels[q];
+                if (fa == fb || fa == 0 || fb == 0) {
+                    continue;
+                }
+                int k = Math.min(fa, fb) * m + Math.max(fa, fb);
+                c.count[k]++;
+                c.sx[k] += 0.5 * (pose1.x(p) + pose1.x(q));
+                c.sy[k] += 0.5 * (pose1.y(p) + pose1.y(q));
+            }
+            return c;
+        }
     }
 
     Contacts contacts(int[] labels, int m) {
-        Contacts c = new Contacts(m);
-        int n1 = data.n1;
-        for (int e = 0; e < graph.edges; e++) {
-            int p = graph.a[e], q = graph.b[e];
-            if (p >= n1 || q >= n1) {
-                continue;
-            }
-            int fa = labels[p], fb = labels[q];
-            if (fa == fb || fa == 0 || fb == 0) {
-                continue;
-            }
-            int k = Math.min(fa, fb) * m + Math.max(fa, fb);
-            c.count[k]++;
-            c.sx[k] += 0.5 * (data.pose1.x(p) + data.pose1.x(q));
-            c.sy[k] += 0.5 * (data.pose1.y(p) + data.pose1.y(q));
-        }
-        return c;
+        return Contacts.of(graph, data.pose1, labels, m);
     }
 
     /** The gap of two motions at a contact (x, y) in pose 1, px. */
