@@ -37,8 +37,14 @@ public final class EnergySegmentation {
     static final int NEARBY = 16;
     /** Potts cost of an edge between two labels, in squared sigmas (free weight 1). */
     static final double POTTS = 2.0;
-    /** A motion's cost, as the data cost at one sigma of a smallest part in both poses (free weight 2). */
-    static final double LABEL_COST_SHARE = 16.0;
+    /**
+     * A motion's cost per node of a smallest part in both poses: what such a
+     * part saves when its motion takes its nodes from the outlier's cost
+     * (TRUNCATION^2) down to the mean cost of a point within noise (1), so
+     * that a part of the smallest size just pays for itself. The tune split
+     * puts the best share between 8 and 10 (docs/energy.md).
+     */
+    static final double LABEL_COST_SHARE = MotionEnergy.TRUNCATION * MotionEnergy.TRUNCATION - 1;
     /**
      * Pixel rounding in both poses alone leaves a residual of sd sqrt(2 / 12)
      * px across the curve: the floor of sigma.

@@ -18,8 +18,10 @@ import org.rigidparts.core.RigidTransform;
  * its points, merges of two motions into one refitted to both (which is what
  * joins the fragments of one part along a straight edge, whose motions
  * differ by noise), drops of motions that do not pay their cost, and the
- * kinematic move; points that stay unexplained ask the proposer for more.
- * Label 0 is the outlier.
+ * kinematic move; points that stay unexplained ask the proposer, and
+ * {@link JointProposals}, for more. Since the restricted costs change with
+ * the labels, a round can raise the energy: the lowest state seen at the end
+ * of a round is the result. Label 0 is the outlier.
  */
 final class MotionSelection {
     /** Rounds of expansion, refit, merge and drop at most. */
@@ -94,6 +96,9 @@ final class MotionSelection {
         addGreedily(proposals, current);
         labels = cheapest();
         double energy = Double.POSITIVE_INFINITY;
+        double bestEnergy = Double.POSITIVE_INFINITY;
+        int[] bestLabels = null;
+        List<RigidTransform> bestMotions = null;
         int round = 0;
         while (round < MAX_ROUNDS && !deadline.reached()) {
             round++;
@@ -109,15 +114,25 @@ final class MotionSelection {
             boolean moved = kinematics != null && !deadline.reached() && KinematicMove.apply(this, kinematics);
             dropUnpaid();
             MergeMove.all(this);
+            restrict();
             dropUnpaid();
             compact();
             double now = energy();
+            if (now < bestEnergy) {
+                bestEnergy = now;
+                bestLabels = labels.clone();
+                bestMotions = new ArrayList<>(motions);
+            }
             boolean asked = false;
             if (proposer != null && motions.size() < MAX_MOTIONS && !deadline.reached()) {
                 boolean[] open = unexplained();
                 if (count(open) >= minNodes) {
                     int before = motions.size();
-                    addGreedily(proposer.propose(open), dataCosts());
+                    List<RigidTransform> more = proposer.propose(open);
+                    if (kinematics != null) {
+                        more.addAll(JointProposals.propose(this, kinematics, open, minPart1));
+                    }
+                    addGreedily(more, dataCosts());
                     asked = motions.size() > before;
                 }
             }
@@ -126,6 +141,19 @@ final class MotionSelection {
                 break;
             }
             energy = now;
+        }
+        if (bestLabels != null && energy() > bestEnergy) {
+            labels = bestLabels;
+            motions.clear();
+            motions.addAll(bestMotions);
+            columns.clear();
+            wholes.clear();
+            for (RigidTransform t : motions) {
+                double[] c = data.column(t);
+                columns.add(c);
+                wholes.add(c);
+            }
+            restrict();
         }
         RigidTransform[] out = new RigidTransform[motions.size() + 1];
         out[0] = RigidTransform.IDENTITY;
@@ -289,24 +317,29 @@ final class MotionSelection {
             MotionEnergy.Target target = data.heldBy(held(k, k));
             RigidTransform t = data.refit(member, motions.get(k - 1), target);
             double[] c = data.column(t, target);
-            if (sum(c, member) < sum(columns.get(k - 1), member)) {
+            // both against the points the label holds now, which the last expansion changed
+            double[] was = data.column(motions.get(k - 1), target);
+            if (sum(c, member) < sum(was, member)) {
                 motions.set(k - 1, t);
                 columns.set(k - 1, c);
                 wholes.set(k - 1, data.column(t));
+            } else {
+                columns.set(k - 1, was);
             }
         }
     }
 
     /**
      * Drops each motion with fewer than the fewest points of a part in
-     * either pose, and then, smallest first, each whose nodes are better off with
-     * their best other label (chosen node by node against the neighbours'
-     * labels at the time) once its label cost is saved.
+     * either pose, and then, smallest first, each whose drop lowers the
+     * energy: its nodes take their best other label, node by node against
+     * the neighbours' labels at the time, and the energy is measured with
+     * every label's costs restricted to the points it then holds.
      */
     private void dropUnpaid() {
         int m = motions.size() + 1;
-        // judged against the whole hulls, as merges are: when two alike parts trade halves, no
-        // label holds the images of a dropped one's points until the next restriction
+        // the dropped nodes choose among the other labels against the whole hulls, as merges do:
+        // when two alike parts trade halves, no label holds their images until the next restriction
         PottsLabelling l = labelling(wholes);
         int[] sizes = new int[m], sizes1 = new int[m];
         for (int i = 0; i < labels.length; i++) {
@@ -318,6 +351,7 @@ final class MotionSelection {
             order[k - 1] = k;
         }
         Arrays.sort(order, (x, y) -> Integer.compare(sizes[x], sizes[y]));
+        double kept = Double.NaN;
         for (int k : order) {
             if (sizes[k] == 0) {
                 continue;
@@ -325,12 +359,10 @@ final class MotionSelection {
             // a part must be seen in both poses with the points a part needs at least
             boolean tooSmall = sizes1[k] < minPart1 || sizes[k] - sizes1[k] < minPart2;
             int[] before = l.label.clone();
-            double delta = -labelCost;
             for (int i = 0; i < l.nodes; i++) {
                 if (l.label[i] != k) {
                     continue;
                 }
-                double old = l.cost(i, k) + l.smoothCost(i, k);
                 int bestLabel = 0;
                 double best = Double.POSITIVE_INFINITY;
                 for (int f = 0; f < m; f++) {
@@ -343,13 +375,39 @@ final class MotionSelection {
                     }
                 }
                 l.label[i] = bestLabel;
-                delta += best - old;
             }
-            if (delta >= 0 && !tooSmall) {
+            if (tooSmall) {
+                kept = Double.NaN;
+                continue;
+            }
+            // the node-by-node move is judged by the energy itself, each label's costs measured
+            // against the points it holds after the move (whole-hull costs alone let a dropped
+            // leg's points go to any motion that lays them near some outline)
+            if (Double.isNaN(kept)) {
+                kept = restrictedEnergy(before);
+            }
+            double after = restrictedEnergy(l.label);
+            if (after < kept) {
+                kept = after;
+            } else {
                 System.arraycopy(before, 0, l.label, 0, l.nodes);
             }
         }
         labels = l.label;
+        restrict();
+    }
+
+    /** The energy of a labelling with each motion's costs measured against the points it holds there. */
+    private double restrictedEnergy(int[] with) {
+        boolean[] used = new boolean[motions.size() + 1];
+        for (int f : with) {
+            used[f] = true;
+        }
+        List<double[]> costs = new ArrayList<>();
+        for (int k = 1; k <= motions.size(); k++) {
+            costs.add(used[k] ? data.column(motions.get(k - 1), data.heldBy(held(with, k, k))) : wholes.get(k - 1));
+        }
+        return energy(labelling(costs, with), motions);
     }
 
     /** Removes motions that label no node, renumbering the rest in order. */
