@@ -156,7 +156,7 @@ public final class Icp {
             // the motion still creeps: let it settle on an even sample, whose rounds cost a
             // fraction of a full one, then associate the whole cluster once more. (Keeping
             // whichever of the two motions fits the whole cluster better was tried: lower
-            // accuracy, docs/performance-history.md, the 27th stop.)
+            // accuracy, CHANGELOG.md, "Performance work", the 27th stop.)
             Rounds settled = rounds(src.subset(everyKth(n, (n + FINISH_POINTS - 1) / FINISH_POINTS)), dstIndex,
                     r.best, Double.POSITIVE_INFINITY);
             int[] match = new int[n];
@@ -189,7 +189,7 @@ public final class Icp {
      * points for a three-parameter fit to be steady, few enough that its
      * rounds are cheap next to a large cluster's. Against stopping where the
      * registration gave up, settling keeps the later decisions closer to
-     * those of a fully converged run (docs/performance-history.md, the 27th stop).
+     * those of a fully converged run (CHANGELOG.md, "Performance work", the 27th stop).
      */
     static final int FINISH_POINTS = 64;
 

@@ -17,7 +17,7 @@ public final class KdTree {
      * Most points in a leaf. A leaf's scan is one tight loop over adjacent
      * slots, cheaper per point than a node's descent: against 8, 32 made the
      * linear pipeline 0.80 of the time on puppet-arms-dense and 0.93 on
-     * ArticulatedBody3 (24 alike, 48 slower; docs/performance-history.md,
+     * ArticulatedBody3 (24 alike, 48 slower; CHANGELOG.md, "Performance work",
      * the 25th stop).
      */
     static final int LEAF = 32;
