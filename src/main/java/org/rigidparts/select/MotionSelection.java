@@ -439,16 +439,24 @@ final class MotionSelection {
         }
     }
 
-    /** The nodes whose own label leaves them at the outlier's cost. */
+    /**
+     * The nodes whose own label leaves them beyond 2 sigma (a cost of 4): a
+     * right motion leaves a point there one time in twenty, while a limb
+     * that a neighbour's motion half explains sits there along most of its
+     * length. On the tune split, asking for proposals from 1, 2 and 3 sigma
+     * on (a cost of 1, 4, 9) put 121, 129 and 119 of 312 pairs right.
+     */
     private boolean[] unexplained() {
         double[] c = dataCosts();
         boolean[] out = new boolean[c.length];
-        double top = data.outlierCost();
         for (int i = 0; i < c.length; i++) {
-            out[i] = c[i] >= top;
+            out[i] = c[i] >= OPEN_COST;
         }
         return out;
     }
+
+    /** See {@link #unexplained()}. */
+    static final double OPEN_COST = 4;
 
     private static int count(boolean[] b) {
         int c = 0;

@@ -46,6 +46,21 @@ class ThesisFeatureDataTest {
     }
 
     /**
+     * The energy method on the same stack (docs/energy.md): the nine parts,
+     * the torso still; it finds 7 of the 8 joints (one part is left
+     * unlinked, flagged unreliable), which this holds.
+     */
+    @Test
+    void articulatedBody3GivesNineRigidPartsWithTheEnergyMethodToo() {
+        PointSet[] p = load("ArticulatedBody3.tif");
+        Segmentation s = RigidParts.segment(p[0], p[1], Method.ENERGY, SegmentationOptions.defaults());
+        assertEquals(9, s.parts().size());
+        assertTrue(s.joints().size() >= 7, s.joints().size() + " joints");
+        Part torso = s.parts().get(0);
+        assertTrue(Math.abs(torso.transform().angleDegrees()) < 1, "torso turned " + torso.transform());
+    }
+
+    /**
      * The same puppet traced without joint circles, and as one continuous
      * hull with feet (thesis 4.2.2): the same nine rigid parts and eight
      * joints.

@@ -14,8 +14,8 @@ import org.rigidparts.imagej.CaseFiles;
 /**
  * The energy method on the 20 committed cases, with the default parameters.
  * It is still behind the feature method (docs/benchmarks.md), so this holds
- * what it measured, just under: 12 of 20 right (true part count, accuracy
- * at least 0.90) and a mean accuracy of 0.911; of the six chains and lamps
+ * what it measured, just under: 16 of 20 right (true part count, accuracy
+ * at least 0.90) and a mean accuracy of 0.937; of the six chains and lamps
  * five right (chain3-traced gives its symmetric last link a half-turned
  * motion, in two pieces). Runs are deterministic.
  */
@@ -46,7 +46,7 @@ class EnergyRegressionTest {
             }
         }
         assertTrue(simpleRight >= 5, simpleRight + " of 6 chains and lamps right; wrong:" + wrong);
-        assertTrue(right >= 12, right + " of 20 right; wrong:" + wrong);
-        assertTrue(sum / CASES.length >= 0.905, "mean accuracy " + sum / CASES.length);
+        assertTrue(right >= 16, right + " of 20 right; wrong:" + wrong);
+        assertTrue(sum / CASES.length >= 0.935, "mean accuracy " + sum / CASES.length);
     }
 }
