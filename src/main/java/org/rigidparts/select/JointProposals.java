@@ -1,15 +1,17 @@
 package org.rigidparts.select;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import org.rigidparts.core.IntList;
 import org.rigidparts.core.RigidTransform;
 
 /**
  * Proposals of joint rotations (thesis 4.2.6) for the pieces of pose 1 that
- * no chosen motion explains: each such connected piece is taken as a limb
- * hinged to the part it touches most, turned about where the two touch, and
- * refitted to the piece. A small limb offers too few descriptor matches for
+ * no chosen motion explains within 2 sigma (MotionSelection.unexplained):
+ * each such connected piece is taken as a limb hinged to the part it
+ * touches most, turned about where the two touch, and refitted to the
+ * piece. A small limb offers too few descriptor matches for
  * RANSAC to find its motion, but its hinge is in plain sight.
  */
 final class JointProposals {
@@ -21,7 +23,7 @@ final class JointProposals {
         NeighbourGraph g = s.graph;
         int n1 = s.data.n1, m = s.motions.size() + 1;
         int[] piece = new int[n1];
-        java.util.Arrays.fill(piece, -1);
+        Arrays.fill(piece, -1);
         int[] stack = new int[n1];
         IntList members = new IntList();
         int pieces = 0;

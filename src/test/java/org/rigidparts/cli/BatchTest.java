@@ -45,8 +45,11 @@ class BatchTest {
 
         assertEquals(Arrays.asList("a=A", "d=D"), reported);
         assertEquals(1, batch.finish(items.size()));
-        String[] lines = err().split("\n");
-        List<String> failures = Arrays.asList(lines).subList(4, lines.length); // after the four start lines
+        // with two threads a start line may come after an earlier input's failure line
+        List<String> starts = new java.util.ArrayList<>(), failures = new java.util.ArrayList<>();
+        for (String line : err().split("\n")) {
+            (line.matches("rigid-parts: \\[[1-4]/4\\] [a-d]\\.tif") ? starts : failures).add(line);
+        }
         File report = new File(tmp.toFile(), "c-error.txt");
         assertEquals(Arrays.asList(
                 "rigid-parts: b.tif: The image has 1 slice; exactly 2 (one per pose) are needed.",
@@ -54,9 +57,7 @@ class BatchTest {
                         + "Index -1 out of bounds for length 1); the details are in " + report
                         + ": please report it with the input file.",
                 "rigid-parts: 2 of 4 inputs failed."), failures);
-        for (int k = 0; k < 4; k++) {
-            assertTrue(lines[k].matches("rigid-parts: \\[[1-4]/4\\] [a-d]\\.tif"), lines[k]);
-        }
+        assertEquals(4, new java.util.HashSet<>(starts).size(), "one start line per input: " + starts);
         String text = new String(Files.readAllBytes(report.toPath()), StandardCharsets.UTF_8);
         assertTrue(text.contains("failed on c.tif") && text.contains("segment a b c d"), text);
         assertTrue(text.contains("at org.rigidparts.cli.BatchTest"), "no trace in the report: " + text);

@@ -7,6 +7,7 @@ import org.junit.jupiter.api.Test;
 import org.rigidparts.TwoBars;
 import org.rigidparts.core.CurveDistance;
 import org.rigidparts.core.Deadline;
+import org.rigidparts.core.IntList;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.RigidTransform;
 
@@ -29,7 +30,7 @@ class JointProposalsTest {
         s.motions.add(RigidTransform.IDENTITY);
         s.labels = new int[data.nodes()];
         boolean[] open = new boolean[data.nodes()];
-        int[] second = org.rigidparts.core.IntList.indicesOf(truth[0], 2);
+        int[] second = IntList.indicesOf(truth[0], 2);
         for (int i = 0; i < data.nodes(); i++) {
             boolean onSecond = i < n1 ? truth[0][i] == 2 : truth[1][i - n1] == 2;
             s.labels[i] = onSecond ? 0 : 1;
