@@ -13,7 +13,7 @@ import org.rigidparts.core.SegmentationOptions;
  * the same keys, so a recorded macro replays exactly.
  */
 public final class PluginOptions {
-    static final String[] METHODS = {"feature", "linear", "both"};
+    static final String[] METHODS = {"feature", "linear", "energy", "both"};
     static final String[] DISTANCES = {"chi2", "L2", "KL"};
     static final String[] LAYOUTS = {"joint", "separate"};
     static final String[] ROTATIONS = {"overlap", "full", "greedy"};

@@ -11,6 +11,8 @@ import java.io.IOException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
+import org.rigidparts.Method;
+import org.rigidparts.RigidParts;
 import org.rigidparts.core.InputException;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.ProgressListener;
@@ -47,6 +49,11 @@ public final class RigidPartsMacro {
     static List<Object> analyse(ImagePlus imp, PluginOptions o, ProgressListener progress) {
         PointSet[] poses = ImagePoints.fromStack(imp);
         List<Object> out = new ArrayList<>();
+        if (o.method.equals("energy")) {
+            // issue 40's method in progress: it has no stages of its own to draw
+            out.add(RigidParts.segment(poses[0], poses[1], Method.ENERGY, o.options, progress));
+            return out;
+        }
         if (!o.method.equals("linear")) {
             out.add(FeaturePipeline.analyse(poses[0], poses[1], o.options, progress));
         }
@@ -58,10 +65,8 @@ public final class RigidPartsMacro {
 
     /** The overlay of one result, with the debug overlays when asked for. */
     static Overlay overlay(Object result, PluginOptions o) {
-        Segmentation s = result instanceof FeatureResult ? ((FeatureResult) result).segmentation()
-                : ((LinearResult) result).segmentation();
-        Overlay overlay = PartOverlay.of(s);
-        if (o.debug) {
+        Overlay overlay = PartOverlay.of(segmentation(result));
+        if (o.debug && !(result instanceof Segmentation)) {
             if (result instanceof FeatureResult) {
                 DebugOverlay.addFeature(overlay, (FeatureResult) result);
             } else {
@@ -226,10 +231,17 @@ public final class RigidPartsMacro {
     private static List<Segmentation> segmentations(List<Object> results) {
         List<Segmentation> out = new ArrayList<>();
         for (Object r : results) {
-            out.add(r instanceof FeatureResult ? ((FeatureResult) r).segmentation()
-                    : ((LinearResult) r).segmentation());
+            out.add(segmentation(r));
         }
         return out;
+    }
+
+    /** The segmentation of a FeatureResult, a LinearResult, or the energy method's own. */
+    private static Segmentation segmentation(Object result) {
+        if (result instanceof FeatureResult) {
+            return ((FeatureResult) result).segmentation();
+        }
+        return result instanceof LinearResult ? ((LinearResult) result).segmentation() : (Segmentation) result;
     }
 
     private static ImageStack copy(ImageStack s) {

@@ -37,7 +37,7 @@ class PluginLayerTest {
         assertEquals(7, o.options.seed());
         assertTrue(o.labelStack);
         assertEquals("feature", PluginOptions.parse("").method);
-        assertEquals("\"fast\" is not a valid method; use feature, linear, both.",
+        assertEquals("\"fast\" is not a valid method; use feature, linear, energy, both.",
                 assertThrows(InputException.class, () -> PluginOptions.parse("method=fast")).getMessage());
         assertEquals("\"big\" is not a number or auto for feature_radius.",
                 assertThrows(InputException.class, () -> PluginOptions.parse("feature_radius=big")).getMessage());
@@ -83,6 +83,24 @@ class PluginLayerTest {
         assertEquals(2 * s.parts().size(), points);
         assertEquals(2 * s.joints().size(), circles);
         assertArrayEquals(before, (byte[]) imp.getStack().getPixels(1), "the pixels must not change");
+    }
+
+    @Test
+    void theEnergyMethodIsAChoiceAndDrawsItsPartsAndJoints() {
+        ImagePlus imp = chain();
+        byte[] before = ((byte[]) imp.getStack().getPixels(2)).clone();
+        PluginOptions o = PluginOptions.parse("method=energy debug_overlays");
+        List<Object> results = RigidPartsMacro.analyse(imp, o, ProgressListener.NONE);
+        assertEquals(1, results.size());
+        Segmentation s = (Segmentation) results.get(0);
+        assertEquals("energy", s.method());
+        // the 3-part chain: three parts and two joints, each drawn in both slices
+        assertEquals(3, s.parts().size());
+        assertEquals(2, s.joints().size());
+        long circles = java.util.Arrays.stream(RigidPartsMacro.overlay(s, o).toArray())
+                .filter(r -> r instanceof OvalRoi).count();
+        assertEquals(2 * s.joints().size(), circles);
+        assertArrayEquals(before, (byte[]) imp.getStack().getPixels(2), "the pixels must not change");
     }
 
     @Test
