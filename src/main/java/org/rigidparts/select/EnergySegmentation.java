@@ -41,8 +41,8 @@ public final class EnergySegmentation {
      * A motion's cost per node of a smallest part in both poses: what such a
      * part saves when its motion takes its nodes from the outlier's cost
      * (TRUNCATION^2) down to the mean cost of a point within noise (1), so
-     * that a part of the smallest size just pays for itself. The tune split
-     * puts the best share between 8 and 10 (docs/energy.md).
+     * that a part of the smallest size just pays for itself. On the tune
+     * split right pairs are flat for shares from 6 to 16 (docs/energy.md).
      */
     static final double LABEL_COST_SHARE = MotionEnergy.TRUNCATION * MotionEnergy.TRUNCATION - 1;
     /**

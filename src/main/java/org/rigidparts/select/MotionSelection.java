@@ -114,7 +114,6 @@ final class MotionSelection {
             boolean moved = kinematics != null && !deadline.reached() && KinematicMove.apply(this, kinematics);
             dropUnpaid();
             MergeMove.all(this);
-            restrict();
             dropUnpaid();
             compact();
             double now = energy();
