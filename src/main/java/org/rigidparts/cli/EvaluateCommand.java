@@ -29,7 +29,7 @@ final class EvaluateCommand extends Command {
 
     @Override
     int execute(String[] argv) {
-        Args a = Args.parse(argv, 1, OptionFlags.with("method", "csv", "labels", "joints", "threads"),
+        Args a = Args.parse(argv, 1, OptionFlags.with("method", "csv", "labels", "joints", "threads", "proposals"),
                 new HashSet<>(Arrays.asList("markdown", "verbose")));
         if (a.positional.isEmpty()) {
             throw new Args.UsageException("evaluate needs a case file or a folder of cases.");
@@ -51,11 +51,16 @@ final class EvaluateCommand extends Command {
             Method method = Method.parse(a.get("method", "feature"));
             methodName = method.key();
             SegmentationOptions options = OptionFlags.parse(a);
+            boolean trueMotions = trueMotions(a, method);
+            if (trueMotions) {
+                methodName = method.key() + "+truth";
+            }
             List<Batch.Item<Score>> items = new ArrayList<>();
             for (File f : expand(a.positional)) {
                 items.add(new Batch.Item<>(f.getPath(), CaseFiles.stem(f), () -> {
                     CaseFiles c = Batch.read(() -> CaseFiles.read(f));
-                    return Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), method, options);
+                    return trueMotions ? Benchmark.scoreWithTrueMotions(c.name(), c.points(1), c.points(2), c.truth(),
+                            options) : Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), method, options);
                 }));
             }
             // scores keep the input order, so the output does not depend on the threads
@@ -75,6 +80,20 @@ final class EvaluateCommand extends Command {
             }
         }
         return batch.finish(inputs);
+    }
+
+    /** {@code --proposals truth}: the energy method with the true motions as its proposals. */
+    private static boolean trueMotions(Args a, Method method) {
+        if (!a.options.containsKey("proposals")) {
+            return false;
+        }
+        if (!"truth".equals(a.get("proposals", ""))) {
+            throw new Args.UsageException("--proposals takes one value: truth.");
+        }
+        if (method != Method.ENERGY) {
+            throw new Args.UsageException("--proposals truth needs --method energy.");
+        }
+        return true;
     }
 
     /** {@code --threads N}, default: one per core. */

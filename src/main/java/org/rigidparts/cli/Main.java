@@ -30,6 +30,8 @@ public final class Main {
             "                success K/N (P %): the pairs with the true part count and accuracy >= 0.90;",
             "            --labels LABELS.tif [--joints JOINTS.csv] CASE.tif",
             "                scores an existing label stack.",
+            "            --method energy --proposals truth: the true motions of generated cases (their",
+            "                -truth-motions.csv) are the energy's only proposals: what it makes of perfect ones.",
             "  generate  remake the test data with ground truth  [--out DIR] (default: test-data)",
             "            --benchmark tune|test|final [--pairs N] [--out DIR]: one split of the benchmark of random",
             "            objects of eight families (default 312 pairs, into benchmark-SPLIT)",

@@ -9,6 +9,10 @@ import java.util.List;
 import java.util.Locale;
 import org.rigidparts.Method;
 import org.rigidparts.RigidParts;
+import org.rigidparts.core.InputException;
+import org.rigidparts.core.ProgressListener;
+import org.rigidparts.select.EnergySegmentation;
+import org.rigidparts.select.FixedProposals;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
@@ -25,6 +29,21 @@ public final class Benchmark {
     public static Score score(String name, PointSet pose1, PointSet pose2, GroundTruth truth, Method method,
             SegmentationOptions options) {
         Segmentation s = RigidParts.segment(pose1, pose2, method, options);
+        return Evaluator.evaluate(name, s, truth);
+    }
+
+    /**
+     * The energy method given the true motions as its only proposals (its
+     * joint proposals stay on): what the selection makes of perfect motions.
+     */
+    public static Score scoreWithTrueMotions(String name, PointSet pose1, PointSet pose2, GroundTruth truth,
+            SegmentationOptions options) {
+        if (!truth.hasMotions()) {
+            throw new InputException(name + " has no true motions (a -truth-motions.csv beside it); "
+                    + "only generated cases have them.");
+        }
+        Segmentation s = EnergySegmentation.run(pose1, pose2, options, ProgressListener.NONE,
+                (o1, o2, r, scale, timer) -> new FixedProposals(truth.motions()));
         return Evaluator.evaluate(name, s, truth);
     }
 

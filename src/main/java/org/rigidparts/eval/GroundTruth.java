@@ -2,17 +2,44 @@ package org.rigidparts.eval;
 
 import java.util.Collections;
 import java.util.List;
+import org.rigidparts.core.RigidTransform;
 
-/** True part labels for every input point of both poses, and the true joints. */
+/**
+ * True part labels for every input point of both poses, the true joints
+ * and, where the generator knows them, the true motions of the parts.
+ */
 public final class GroundTruth {
     private final int[] labels1;
     private final int[] labels2;
     private final List<TrueJoint> joints;
+    private final RigidTransform[] motions;
 
     public GroundTruth(int[] labels1, int[] labels2, List<TrueJoint> joints) {
+        this(labels1, labels2, joints, null);
+    }
+
+    /** @param motions per true label (index 0 unused) its motion pose 1 to pose 2; null when not known */
+    public GroundTruth(int[] labels1, int[] labels2, List<TrueJoint> joints, RigidTransform[] motions) {
         this.labels1 = labels1.clone();
         this.labels2 = labels2.clone();
         this.joints = Collections.unmodifiableList(new java.util.ArrayList<>(joints));
+        this.motions = motions == null ? null : motions.clone();
+    }
+
+    /** Whether the true motions are known (generated cases; not traced or thesis data). */
+    public boolean hasMotions() {
+        return motions != null;
+    }
+
+    /** The true motion of each part, by label from 1; empty when not known. */
+    public List<RigidTransform> motions() {
+        List<RigidTransform> out = new java.util.ArrayList<>();
+        for (int k = 1; motions != null && k < motions.length; k++) {
+            if (motions[k] != null) {
+                out.add(motions[k]);
+            }
+        }
+        return out;
     }
 
     /** Label of point i of a pose: the true part, or 0 for noise. */

@@ -24,11 +24,12 @@ public final class CaseGenerator {
         int height = box[3] - box[1] + 1 + 2 * MARGIN;
         HullRenderer renderer = new HullRenderer(width, height);
         Random rng = new Random(spec.seed);
-        RenderedPose p1 = renderer.render(spec.model, shifted(spec.pose1, dx, dy), spec.sampling, spec.specks, rng);
-        RenderedPose p2 = renderer.render(spec.model, shifted(spec.pose2, dx, dy), spec.sampling, spec.specks, rng);
+        Pose placed1 = shifted(spec.pose1, dx, dy), placed2 = shifted(spec.pose2, dx, dy);
+        RenderedPose p1 = renderer.render(spec.model, placed1, spec.sampling, spec.specks, rng);
+        RenderedPose p2 = renderer.render(spec.model, placed2, spec.sampling, spec.specks, rng);
         p1 = spec.style.apply(p1, rng);
         p2 = spec.style.apply(p2, rng);
-        return new GeneratedCase(spec, p1, p2);
+        return new GeneratedCase(spec, p1, p2, placed1, placed2);
     }
 
     private static Pose shifted(Pose p, double dx, double dy) {

@@ -2,6 +2,7 @@ package org.rigidparts.generate;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.rigidparts.core.RigidTransform;
 import org.rigidparts.eval.GroundTruth;
 import org.rigidparts.eval.TrueJoint;
 
@@ -10,11 +11,16 @@ public final class GeneratedCase {
     private final CaseSpec spec;
     private final RenderedPose pose1;
     private final RenderedPose pose2;
+    /** The poses as drawn, on this case's canvas. */
+    private final Pose placed1;
+    private final Pose placed2;
 
-    GeneratedCase(CaseSpec spec, RenderedPose pose1, RenderedPose pose2) {
+    GeneratedCase(CaseSpec spec, RenderedPose pose1, RenderedPose pose2, Pose placed1, Pose placed2) {
         this.spec = spec;
         this.pose1 = pose1;
         this.pose2 = pose2;
+        this.placed1 = placed1;
+        this.placed2 = placed2;
     }
 
     public CaseSpec spec() {
@@ -43,7 +49,30 @@ public final class GeneratedCase {
                 t[pose - 1][i] = r.truth(i) == 0 ? 0 : spec.trueLabel(r.truth(i) - 1);
             }
         }
-        return new GroundTruth(t[0], t[1], trueJoints());
+        return new GroundTruth(t[0], t[1], trueJoints(), trueMotions());
+    }
+
+    /**
+     * The exact motion, pose 1 to pose 2, of each true part (index: its
+     * label; 0 unused): the frame of one of its model parts in pose 2 after
+     * the inverse of that frame in pose 1.
+     */
+    public RigidTransform[] trueMotions() {
+        double[][] f1 = placed1.partFrames(spec.model), f2 = placed2.partFrames(spec.model);
+        int labels = 0;
+        for (int i = 0; i < f1.length; i++) {
+            labels = Math.max(labels, spec.trueLabel(i));
+        }
+        RigidTransform[] out = new RigidTransform[labels + 1];
+        out[0] = RigidTransform.IDENTITY;
+        for (int i = f1.length - 1; i >= 0; i--) {
+            // frames are {cos, sin, x, y, angle}: x2 = R(a2 - a1) (x1 - o1) + o2
+            double angle = f2[i][4] - f1[i][4];
+            double c = Math.cos(angle), s = Math.sin(angle);
+            out[spec.trueLabel(i)] = new RigidTransform(angle, f2[i][2] - (c * f1[i][2] - s * f1[i][3]),
+                    f2[i][3] - (s * f1[i][2] + c * f1[i][3]));
+        }
+        return out;
     }
 
     /**

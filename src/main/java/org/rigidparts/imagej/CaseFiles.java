@@ -7,6 +7,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.rigidparts.core.InputException;
 import org.rigidparts.core.PointSet;
+import org.rigidparts.core.RigidTransform;
 import org.rigidparts.eval.GroundTruth;
 import org.rigidparts.eval.TrueJoint;
 import org.rigidparts.generate.GeneratedCase;
@@ -63,6 +64,11 @@ public final class CaseFiles {
         return new File(hull.getParentFile(), stem(hull) + "-truth.tif");
     }
 
+    /** The true motions beside a generated case ({@code <stem>-truth-motions.csv}); optional. */
+    public static File truthMotions(File hull) {
+        return new File(hull.getParentFile(), stem(hull) + "-truth-motions.csv");
+    }
+
     public static File truthJoints(File hull) {
         return new File(hull.getParentFile(), stem(hull) + "-truth.csv");
     }
@@ -102,8 +108,9 @@ public final class CaseFiles {
         int[] t1 = StackFiles.labelsAt(labels, 1, poses[0]);
         int[] t2 = StackFiles.labelsAt(labels, 2, poses[1]);
         List<TrueJoint> joints = CsvTables.readTrueJoints(truthJoints(hull));
+        File motions = truthMotions(hull);
         return new CaseFiles(stem(hull), imp.getWidth(), imp.getHeight(), poses[0], poses[1],
-                new GroundTruth(t1, t2, joints));
+                new GroundTruth(t1, t2, joints, motions.isFile() ? CsvTables.readTrueMotions(motions) : null));
     }
 
     /** Writes the three files of a generated case into {@code dir}. */
@@ -113,6 +120,7 @@ public final class CaseFiles {
         StackFiles.saveCompressed(images[0], new File(dir, name + ".tif"));
         StackFiles.saveCompressed(images[1], new File(dir, name + "-truth.tif"));
         CsvTables.writeTrueJoints(new File(dir, name + "-truth.csv"), c.truth().joints());
+        CsvTables.writeTrueMotions(new File(dir, name + "-truth-motions.csv"), c.trueMotions());
     }
 
     /**
@@ -131,8 +139,12 @@ public final class CaseFiles {
             joints.add(new TrueJoint(j.partA(), j.partB(), CsvTables.stored(j.x(1)), CsvTables.stored(j.y(1)),
                     CsvTables.stored(j.x(2)), CsvTables.stored(j.y(2)), CsvTables.stored(j.radius())));
         }
+        RigidTransform[] motions = c.trueMotions();
+        for (int k = 1; k < motions.length; k++) {
+            motions[k] = CsvTables.stored(motions[k]);
+        }
         return new CaseFiles(c.spec().name(), c.width(), c.height(), poses[0], poses[1],
-                new GroundTruth(t1, t2, joints));
+                new GroundTruth(t1, t2, joints, motions));
     }
 
     /** The hull stack and the truth's label stack of a generated case. */

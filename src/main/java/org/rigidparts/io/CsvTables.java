@@ -15,6 +15,7 @@ import java.util.Locale;
 import org.rigidparts.core.InputException;
 import org.rigidparts.core.Joint;
 import org.rigidparts.core.Part;
+import org.rigidparts.core.RigidTransform;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.eval.TrueJoint;
 
@@ -71,6 +72,43 @@ public final class CsvTables {
         List<Joint> out = new ArrayList<>();
         for (double[] r : rows(file, new String[] {"joint", "part_a", "part_b", "x1", "y1", "x2", "y2"})) {
             out.add(new Joint((int) r[0], (int) r[1], (int) r[2], r[3], r[4], r[5], r[6]));
+        }
+        return out;
+    }
+
+    public static final String TRUE_MOTIONS_HEADER = "part,rotation_deg,tx,ty";
+
+    /** Writes the true motion of each part (index = label, 0 unused), as the parts table has them. */
+    public static void writeTrueMotions(File file, RigidTransform[] motions) throws IOException {
+        try (Writer w = open(file)) {
+            w.write(TRUE_MOTIONS_HEADER + "\n");
+            for (int k = 1; k < motions.length; k++) {
+                RigidTransform t = motions[k];
+                w.write(String.format(Locale.ROOT, "%d,%.9f,%.6f,%.6f%n", k, Math.toDegrees(t.angle()), t.tx(), t.ty()));
+            }
+        }
+    }
+
+    /** A motion as {@link #writeTrueMotions} stores it. */
+    public static RigidTransform stored(RigidTransform t) {
+        return new RigidTransform(Math.toRadians(Double.parseDouble(String.format(Locale.ROOT, "%.9f",
+                Math.toDegrees(t.angle())))), Double.parseDouble(String.format(Locale.ROOT, "%.6f", t.tx())),
+                Double.parseDouble(String.format(Locale.ROOT, "%.6f", t.ty())));
+    }
+
+    /** Reads a true-motions table: per label from 1 its motion (index 0 unused, null where a row is missing). */
+    public static RigidTransform[] readTrueMotions(File file) {
+        List<double[]> rows = rows(file, new String[] {"part", "rotation_deg", "tx", "ty"});
+        int max = 0;
+        for (double[] r : rows) {
+            max = Math.max(max, (int) r[0]);
+        }
+        RigidTransform[] out = new RigidTransform[max + 1];
+        out[0] = RigidTransform.IDENTITY;
+        for (double[] r : rows) {
+            if (r[0] >= 1) {
+                out[(int) r[0]] = new RigidTransform(Math.toRadians(r[1]), r[2], r[3]);
+            }
         }
         return out;
     }

@@ -173,6 +173,29 @@ class MainTest {
     }
 
     @Test
+    void evaluateWithTheTrueMotionsAsProposalsNeedsTheEnergyMethodAndTheirFile() throws IOException {
+        String chain = new File(TestFiles.testData(), "chain3-dense.tif").getPath();
+        File csv = new File(tmp.toFile(), "ceiling.csv");
+        assertEquals(0, run("evaluate", "--method", "energy", "--proposals", "truth", "--csv", csv.getPath(), chain));
+        List<String> lines = Files.readAllLines(csv.toPath());
+        assertTrue(lines.get(1).startsWith("chain3-dense,energy+truth,1.0000,"), lines.get(1));
+        assertEquals(2, run("evaluate", "--proposals", "truth", chain));
+        assertTrue(err().contains("needs --method energy"), err());
+        // a case without its true motions: one line for it, and the batch goes on
+        File dir = tmp.resolve("no-motions").toFile();
+        dir.mkdirs();
+        for (String suffix : new String[] {".tif", "-truth.tif", "-truth.csv"}) {
+            Files.copy(new File(TestFiles.testData(), "chain2-dense" + suffix).toPath(),
+                    new File(dir, "chain2-dense" + suffix).toPath());
+        }
+        err.reset();
+        assertEquals(1, run("evaluate", "--method", "energy", "--proposals", "truth",
+                new File(dir, "chain2-dense.tif").getPath(), chain));
+        assertTrue(err().contains("has no true motions"), err());
+        assertTrue(out().contains("chain3-dense"), out());
+    }
+
+    @Test
     void evaluateScoresAGivenLabelStack() {
         File dir = tmp.toFile();
         File input = new File(TestFiles.testData(), "chain3-traced.tif");

@@ -10,6 +10,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.rigidparts.TestFiles;
+import org.rigidparts.core.RigidTransform;
 import org.rigidparts.eval.TrueJoint;
 import org.rigidparts.imagej.CaseFiles;
 
@@ -53,6 +54,21 @@ class TestDataReproducedTest {
             }
             assertEquals(expected.get(k).partA(), actual.get(k).partA());
             assertEquals(expected.get(k).partB(), actual.get(k).partB());
+        }
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("specs")
+    void committedTrueMotionsMatchTheGenerator(String name, CaseSpec spec, File dir) {
+        RigidTransform[] expected = CaseGenerator.generate(spec).trueMotions();
+        File hull = new File(dir, spec.name() + ".tif");
+        List<RigidTransform> actual = CaseFiles.read(hull).truth().motions();
+        assertEquals(expected.length - 1, actual.size(), spec.name());
+        for (int k = 1; k < expected.length; k++) {
+            RigidTransform e = expected[k], a = actual.get(k - 1);
+            assertEquals(e.angle(), a.angle(), 1e-9, spec.name() + " part " + k);
+            assertEquals(e.tx(), a.tx(), 1e-5, spec.name() + " part " + k);
+            assertEquals(e.ty(), a.ty(), 1e-5, spec.name() + " part " + k);
         }
     }
 

@@ -49,4 +49,30 @@ class EnergyRegressionTest {
         assertTrue(right >= 16, right + " of 20 right; wrong:" + wrong);
         assertTrue(sum / CASES.length >= 0.935, "mean accuracy " + sum / CASES.length);
     }
+
+    /**
+     * The energy given the generator's true motions as its only proposals
+     * (evaluate --proposals truth): measured 18 of 20 right, mean accuracy
+     * 0.986. The two it misses, puppet-near-traced and puppet-touch-traced,
+     * lose a part their neighbours' motions explain within the cutoff.
+     */
+    @Test
+    void withTheTrueMotionsAsProposalsTheEnergyFindsTheParts() {
+        int right = 0;
+        double sum = 0;
+        StringBuilder wrong = new StringBuilder();
+        for (String name : CASES) {
+            CaseFiles c = CaseFiles.read(new File(TestFiles.testData(), name + ".tif"));
+            Score s = Benchmark.scoreWithTrueMotions(name, c.points(1), c.points(2), c.truth(),
+                    SegmentationOptions.defaults());
+            boolean ok = s.trueParts() == s.predictedParts() && s.accuracy() >= 0.90;
+            right += ok ? 1 : 0;
+            sum += s.accuracy();
+            if (!ok) {
+                wrong.append(' ').append(name);
+            }
+        }
+        assertTrue(right >= 18, right + " of 20 right; wrong:" + wrong);
+        assertTrue(sum / CASES.length >= 0.985, "mean accuracy " + sum / CASES.length);
+    }
 }
