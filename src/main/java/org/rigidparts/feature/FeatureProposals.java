@@ -62,7 +62,10 @@ public final class FeatureProposals implements MotionProposer {
         this.sampleReach = 3 * feature;
         this.rng = new Random(options.seed());
         // as the feature pipeline's patch hypotheses: patches of two limb widths
-        this.patches = new PatchAlignment(2 * feature, options.ransacOverlap(r), Math.max(r, 3.0));
+        // but all of every seed's best, not the pipeline's 48: the cap lost small parts' motions
+        // (docs/energy.md: true parts with a proposal within r, 46 % with the cap and 55 % without)
+        this.patches = new PatchAlignment(2 * feature, options.ransacOverlap(r), Math.max(r, 3.0),
+                PatchAlignment.EVERY_SEED);
         this.growRadius = options.growRadius(r);
     }
 

@@ -27,8 +27,10 @@ final class PatchAlignment {
     static final int PATCH_POINTS = 24;
     /** Best hypotheses kept per seed. */
     static final int PER_SEED = 2;
-    /** Hypotheses handed on, at most. */
+    /** Hypotheses the feature pipeline's searches are handed, at most. */
     static final int KEPT = 48;
+    /** Every seed's best hypotheses: what the energy's proposals take, since its selection does the choosing. */
+    static final int EVERY_SEED = SEEDS * PER_SEED;
     /**
      * Patch points whose bounds are summed between two looks at the budget.
      * Each bound is two dependent reads; within a block the reads of several
@@ -43,6 +45,7 @@ final class PatchAlignment {
     private final double patchRadius;
     private final double tau;
     private final double targetSpacing;
+    private final int kept;
 
     /**
      * @param patchRadius radius of the neighbourhood a hypothesis is scored on, px
@@ -50,9 +53,15 @@ final class PatchAlignment {
      * @param targetSpacing pose-2 points closer than this are tried as one, px
      */
     PatchAlignment(double patchRadius, double tau, double targetSpacing) {
+        this(patchRadius, tau, targetSpacing, KEPT);
+    }
+
+    /** @param kept hypotheses handed on, at most */
+    PatchAlignment(double patchRadius, double tau, double targetSpacing, int kept) {
         this.patchRadius = patchRadius;
         this.tau = tau;
         this.targetSpacing = targetSpacing;
+        this.kept = kept;
     }
 
     /**
@@ -69,7 +78,7 @@ final class PatchAlignment {
         Arrays.fill(cost, Double.POSITIVE_INFINITY);
         double tau2 = tau * tau;
         org.rigidparts.core.DistanceBound bound = dst.bound(tau);
-        // Only the KEPT cheapest slots are handed on, and the KEPT-th cheapest cost of the slots
+        // Only the kept cheapest slots are handed on, and the kept-th cheapest cost of the slots
         // never rises: a hypothesis dearer than it cannot be handed on, nor can its place in its
         // seed's slots change which are, so its score ends there.
         double handedOn = handedOnBound(cost);
@@ -124,7 +133,7 @@ final class PatchAlignment {
         Arrays.sort(order, (a, b) -> Double.compare(cost[a], cost[b]));
         Icp icp = new Icp(10);
         List<RigidTransform> out = new ArrayList<>();
-        for (int k = 0; k < slots && out.size() < KEPT; k++) {
+        for (int k = 0; k < slots && out.size() < kept; k++) {
             int slot = order[k];
             if (hyp[slot] == null) {
                 break;
@@ -135,9 +144,9 @@ final class PatchAlignment {
         return out;
     }
 
-    /** The KEPT-th cheapest cost among the slots, +infinity while fewer than KEPT slots hold one. */
-    private static double handedOnBound(double[] cost) {
-        return cost.length < KEPT ? Double.POSITIVE_INFINITY : Select.kth(cost.clone(), KEPT - 1);
+    /** The kept-th cheapest cost among the slots, +infinity while fewer than kept slots hold one. */
+    private double handedOnBound(double[] cost) {
+        return cost.length <= kept ? Double.POSITIVE_INFINITY : Select.kth(cost.clone(), kept - 1);
     }
 
     /** Keeps the PER_SEED cheapest hypotheses of a seed in order. */

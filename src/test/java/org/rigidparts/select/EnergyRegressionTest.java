@@ -14,10 +14,12 @@ import org.rigidparts.imagej.CaseFiles;
 /**
  * The energy method on the 20 committed cases, with the default parameters.
  * It is still behind the feature method (docs/benchmarks.md), so this holds
- * what it measured, just under: 16 of 20 right (true part count, accuracy
- * at least 0.90) and a mean accuracy of 0.937; of the six chains and lamps
- * five right (chain3-traced gives its symmetric last link a half-turned
- * motion, in two pieces). Runs are deterministic.
+ * what it measured, just under: all six chains and lamps right (true part
+ * count, accuracy at least 0.90), 12 of 20 in all, mean accuracy 0.908.
+ * Since the proposals take every patch seed's best alignments (more right
+ * pairs on the tune and test splits), the left-right symmetric puppet gives
+ * some limb chains their mirror twins' motions: 6 of its 14 poses are right,
+ * against 11 with the old cap (docs/energy.md). Runs are deterministic.
  */
 class EnergyRegressionTest {
     private static final String[] CASES = {"chain2-dense", "chain2-traced", "chain3-dense", "chain3-traced",
@@ -45,9 +47,9 @@ class EnergyRegressionTest {
                 simpleRight += ok ? 1 : 0;
             }
         }
-        assertTrue(simpleRight >= 5, simpleRight + " of 6 chains and lamps right; wrong:" + wrong);
-        assertTrue(right >= 16, right + " of 20 right; wrong:" + wrong);
-        assertTrue(sum / CASES.length >= 0.935, "mean accuracy " + sum / CASES.length);
+        assertTrue(simpleRight >= 6, simpleRight + " of 6 chains and lamps right; wrong:" + wrong);
+        assertTrue(right >= 12, right + " of 20 right; wrong:" + wrong);
+        assertTrue(sum / CASES.length >= 0.907, "mean accuracy " + sum / CASES.length);
     }
 
     /**
