@@ -3,6 +3,7 @@ package org.rigidparts.select;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.File;
+import java.util.function.Function;
 import org.junit.jupiter.api.Test;
 import org.rigidparts.Method;
 import org.rigidparts.TestFiles;
@@ -28,28 +29,38 @@ class EnergyRegressionTest {
         "puppet-rotated-dense", "puppet-rotated-traced", "puppet-strong-dense", "puppet-strong-traced",
         "puppet-touch-dense", "puppet-touch-traced"};
 
-    @Test
-    void energyMethodOnTestDataHoldsItsMeasuredFloor() {
-        int right = 0, simpleRight = 0;
-        double sum = 0;
-        StringBuilder wrong = new StringBuilder();
-        for (String name : CASES) {
-            CaseFiles c = CaseFiles.read(new File(TestFiles.testData(), name + ".tif"));
-            Score s = Benchmark.score(name, c.points(1), c.points(2), c.truth(), Method.ENERGY,
-                    SegmentationOptions.defaults());
-            boolean ok = s.trueParts() == s.predictedParts() && s.accuracy() >= 0.90;
-            right += ok ? 1 : 0;
-            sum += s.accuracy();
-            if (!ok) {
-                wrong.append(' ').append(name);
-            }
-            if (!name.startsWith("puppet")) {
-                simpleRight += ok ? 1 : 0;
+    /** Right cases, right chains and lamps, mean accuracy and the wrong cases' names, for one way to score. */
+    private static final class Tally {
+        int right;
+        int simpleRight;
+        double sum;
+        final StringBuilder wrong = new StringBuilder();
+
+        Tally(Function<CaseFiles, Score> scorer) {
+            for (String name : CASES) {
+                Score s = scorer.apply(CaseFiles.read(new File(TestFiles.testData(), name + ".tif")));
+                boolean ok = s.trueParts() == s.predictedParts() && s.accuracy() >= 0.90;
+                right += ok ? 1 : 0;
+                simpleRight += ok && !name.startsWith("puppet") ? 1 : 0;
+                sum += s.accuracy();
+                if (!ok) {
+                    wrong.append(' ').append(name);
+                }
             }
         }
-        assertTrue(simpleRight >= 6, simpleRight + " of 6 chains and lamps right; wrong:" + wrong);
-        assertTrue(right >= 12, right + " of 20 right; wrong:" + wrong);
-        assertTrue(sum / CASES.length >= 0.907, "mean accuracy " + sum / CASES.length);
+
+        double mean() {
+            return sum / CASES.length;
+        }
+    }
+
+    @Test
+    void energyMethodOnTestDataHoldsItsMeasuredFloor() {
+        Tally t = new Tally(c -> Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), Method.ENERGY,
+                SegmentationOptions.defaults()));
+        assertTrue(t.simpleRight >= 6, t.simpleRight + " of 6 chains and lamps right; wrong:" + t.wrong);
+        assertTrue(t.right >= 12, t.right + " of 20 right; wrong:" + t.wrong);
+        assertTrue(t.mean() >= 0.907, "mean accuracy " + t.mean());
     }
 
     /**
@@ -60,21 +71,9 @@ class EnergyRegressionTest {
      */
     @Test
     void withTheTrueMotionsAsProposalsTheEnergyFindsTheParts() {
-        int right = 0;
-        double sum = 0;
-        StringBuilder wrong = new StringBuilder();
-        for (String name : CASES) {
-            CaseFiles c = CaseFiles.read(new File(TestFiles.testData(), name + ".tif"));
-            Score s = Benchmark.scoreWithTrueMotions(name, c.points(1), c.points(2), c.truth(),
-                    SegmentationOptions.defaults());
-            boolean ok = s.trueParts() == s.predictedParts() && s.accuracy() >= 0.90;
-            right += ok ? 1 : 0;
-            sum += s.accuracy();
-            if (!ok) {
-                wrong.append(' ').append(name);
-            }
-        }
-        assertTrue(right >= 18, right + " of 20 right; wrong:" + wrong);
-        assertTrue(sum / CASES.length >= 0.985, "mean accuracy " + sum / CASES.length);
+        Tally t = new Tally(c -> Benchmark.scoreWithTrueMotions(c.name(), c.points(1), c.points(2), c.truth(),
+                SegmentationOptions.defaults()));
+        assertTrue(t.right >= 18, t.right + " of 20 right; wrong:" + t.wrong);
+        assertTrue(t.mean() >= 0.985, "mean accuracy " + t.mean());
     }
 }
