@@ -10,12 +10,12 @@ import java.util.Locale;
 import org.rigidparts.Method;
 import org.rigidparts.RigidParts;
 import org.rigidparts.core.InputException;
-import org.rigidparts.core.ProgressListener;
-import org.rigidparts.select.EnergySegmentation;
-import org.rigidparts.select.FixedProposals;
 import org.rigidparts.core.PointSet;
+import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.select.EnergySegmentation;
+import org.rigidparts.select.FixedProposals;
 
 /** Runs a method on cases with ground truth and tabulates the scores; drives the CLI and the regression tests. */
 public final class Benchmark {

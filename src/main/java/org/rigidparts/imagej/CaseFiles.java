@@ -113,7 +113,7 @@ public final class CaseFiles {
                 new GroundTruth(t1, t2, joints, motions.isFile() ? CsvTables.readTrueMotions(motions) : null));
     }
 
-    /** Writes the three files of a generated case into {@code dir}. */
+    /** Writes the four files of a generated case into {@code dir}. */
     public static void write(GeneratedCase c, File dir) throws IOException {
         String name = c.spec().name();
         ImagePlus[] images = images(c);

@@ -84,16 +84,21 @@ public final class CsvTables {
             w.write(TRUE_MOTIONS_HEADER + "\n");
             for (int k = 1; k < motions.length; k++) {
                 RigidTransform t = motions[k];
-                w.write(String.format(Locale.ROOT, "%d,%.9f,%.6f,%.6f%n", k, Math.toDegrees(t.angle()), t.tx(), t.ty()));
+                w.write(k + "," + motionColumns(t) + "\n");
             }
         }
     }
 
     /** A motion as {@link #writeTrueMotions} stores it. */
     public static RigidTransform stored(RigidTransform t) {
-        return new RigidTransform(Math.toRadians(Double.parseDouble(String.format(Locale.ROOT, "%.9f",
-                Math.toDegrees(t.angle())))), Double.parseDouble(String.format(Locale.ROOT, "%.6f", t.tx())),
-                Double.parseDouble(String.format(Locale.ROOT, "%.6f", t.ty())));
+        String[] v = motionColumns(t).split(",");
+        return new RigidTransform(Math.toRadians(Double.parseDouble(v[0])), Double.parseDouble(v[1]),
+                Double.parseDouble(v[2]));
+    }
+
+    /** rotation_deg, tx, ty of a motion, to a nanodegree and a micropixel. */
+    private static String motionColumns(RigidTransform t) {
+        return String.format(Locale.ROOT, "%.9f,%.6f,%.6f", Math.toDegrees(t.angle()), t.tx(), t.ty());
     }
 
     /** Reads a true-motions table: per label from 1 its motion (index 0 unused, null where a row is missing). */
