@@ -83,8 +83,7 @@ public final class CsvTables {
         try (Writer w = open(file)) {
             w.write(TRUE_MOTIONS_HEADER + "\n");
             for (int k = 1; k < motions.length; k++) {
-                RigidTransform t = motions[k];
-                w.write(k + "," + motionColumns(t) + "\n");
+                w.write(k + "," + motionColumns(motions[k]) + "\n");
             }
         }
     }
