@@ -52,6 +52,11 @@ public final class GeneratedCase {
         return new GroundTruth(t[0], t[1], trueJoints(), trueMotions());
     }
 
+    /** A part frame {cos, sin, x, y, angle} as the motion from part coordinates to the canvas. */
+    private static RigidTransform frame(double[] f) {
+        return new RigidTransform(f[4], f[2], f[3]);
+    }
+
     /**
      * The exact motion, pose 1 to pose 2, of each true part (index: its
      * label; 0 unused): the frame of one of its model parts in pose 2 after
@@ -66,11 +71,7 @@ public final class GeneratedCase {
         RigidTransform[] out = new RigidTransform[labels + 1];
         out[0] = RigidTransform.IDENTITY;
         for (int i = f1.length - 1; i >= 0; i--) {
-            // frames are {cos, sin, x, y, angle}: x2 = R(a2 - a1) (x1 - o1) + o2
-            double angle = f2[i][4] - f1[i][4];
-            double c = Math.cos(angle), s = Math.sin(angle);
-            out[spec.trueLabel(i)] = new RigidTransform(angle, f2[i][2] - (c * f1[i][2] - s * f1[i][3]),
-                    f2[i][3] - (s * f1[i][2] + c * f1[i][3]));
+            out[spec.trueLabel(i)] = frame(f2[i]).after(frame(f1[i]).inverse());
         }
         return out;
     }

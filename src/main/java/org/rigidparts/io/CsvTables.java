@@ -102,7 +102,7 @@ public final class CsvTables {
 
     /** Reads a true-motions table: per label from 1 its motion (index 0 unused, null where a row is missing). */
     public static RigidTransform[] readTrueMotions(File file) {
-        List<double[]> rows = rows(file, new String[] {"part", "rotation_deg", "tx", "ty"});
+        List<double[]> rows = rows(file, TRUE_MOTIONS_HEADER.split(","));
         int max = 0;
         for (double[] r : rows) {
             max = Math.max(max, (int) r[0]);
