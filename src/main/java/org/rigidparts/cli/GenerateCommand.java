@@ -20,7 +20,8 @@ import org.rigidparts.imagej.CaseFiles;
  * folder and every case of the {@link BenchmarkCatalog} into its
  * {@code bench} sub-folder, each with its ground truth; with
  * {@code --benchmark SPLIT}, the pairs of that split of {@link Splits}
- * instead.
+ * instead, and with {@code --filled} as well, the filled silhouettes of
+ * that split's dense pairs.
  */
 final class GenerateCommand extends Command {
     GenerateCommand(PrintStream out, PrintStream err) {
@@ -30,7 +31,7 @@ final class GenerateCommand extends Command {
     @Override
     int execute(String[] argv) {
         Args a = Args.parse(argv, 1, new HashSet<>(Arrays.asList("out", "benchmark", "pairs")),
-                Collections.<String>emptySet());
+                Collections.singleton("filled"));
         if (a.options.containsKey("benchmark")) {
             Splits.Split split;
             try {
@@ -42,7 +43,12 @@ final class GenerateCommand extends Command {
             if (pairs < 1) {
                 throw new Args.UsageException("--pairs needs at least 1.");
             }
-            return write(Splits.cases(split, pairs), new File(a.get("out", "benchmark-" + split.label())));
+            boolean filled = a.has("filled");
+            return write(filled ? Splits.filledCases(split, pairs) : Splits.cases(split, pairs),
+                    new File(a.get("out", "benchmark-" + split.label() + (filled ? "-filled" : ""))));
+        }
+        if (a.has("filled")) {
+            throw new Args.UsageException("--filled goes with --benchmark.");
         }
         File dir = new File(a.get("out", "test-data"));
         int status = write(Catalog.testData(), dir);

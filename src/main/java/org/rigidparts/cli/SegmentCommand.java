@@ -98,7 +98,8 @@ final class SegmentCommand extends Command {
     /** @param debug whether to keep what the feature method saw, for its debug pictures */
     private static Outcome segment(ImagePlus imp, Method method, SegmentationOptions options, boolean debug) {
         long t0 = System.nanoTime();
-        PointSet[] poses = ImagePoints.fromStack(imp);
+        ImagePoints.Reading reading = ImagePoints.read(imp);
+        PointSet[] poses = reading.poses();
         FeatureResult feature = null;
         Segmentation s;
         if (method == Method.FEATURE) {
@@ -107,6 +108,7 @@ final class SegmentCommand extends Command {
         } else {
             s = RigidParts.segment(poses[0], poses[1], method, options);
         }
+        s = s.withInput(reading.input());
         return new Outcome(s, debug ? feature : null, imp.getWidth(), imp.getHeight(),
                 (System.nanoTime() - t0) / 1_000_000);
     }
@@ -114,6 +116,9 @@ final class SegmentCommand extends Command {
     /** Writes one input's files and prints its line; a file that cannot be written is that input's failure. */
     private void report(Batch.Item<Outcome> item, Outcome o, SegmentationOptions options, Report report) {
         Segmentation s = o.segmentation;
+        if (report.verbose || !s.input().note().isEmpty()) {
+            out.println("  " + s.input().describe());
+        }
         if (report.verbose) {
             out.println("  " + options.describe(s.resolution(), s.scale()));
         }
@@ -131,7 +136,8 @@ final class SegmentCommand extends Command {
         } catch (IOException e) {
             throw new InputException("Cannot write the results into " + report.outDir + ": " + e.getMessage() + ".");
         }
-        out.printf(Locale.ROOT, "%s: %d parts, %d joints%s, %d ms -> %s%n", item.label, s.parts().size(),
-                s.joints().size(), s.confidenceNote(), o.millis, new File(report.outDir, item.stem + "-*"));
+        out.printf(Locale.ROOT, "%s: %d parts, %d joints%s%s, %d ms -> %s%n", item.label, s.parts().size(),
+                s.joints().size(), s.input().note(), s.confidenceNote(), o.millis,
+                new File(report.outDir, item.stem + "-*"));
     }
 }

@@ -24,6 +24,7 @@ public final class Segmentation {
     private final double explained;
     private final int unlinkedSets;
     private final boolean stoppedAtTimeLimit;
+    private final InputReading input;
 
     /**
      * Below this share of explained points a segmentation is flagged as
@@ -82,9 +83,10 @@ public final class Segmentation {
         this.explained = explained;
         this.unlinkedSets = unlinkedSets;
         this.stoppedAtTimeLimit = false;
+        this.input = InputReading.POINTS;
     }
 
-    private Segmentation(Segmentation s, boolean stoppedAtTimeLimit) {
+    private Segmentation(Segmentation s, boolean stoppedAtTimeLimit, InputReading input) {
         this.method = s.method;
         this.pose1 = s.pose1;
         this.pose2 = s.pose2;
@@ -98,11 +100,22 @@ public final class Segmentation {
         this.explained = s.explained;
         this.unlinkedSets = s.unlinkedSets;
         this.stoppedAtTimeLimit = stoppedAtTimeLimit;
+        this.input = input;
     }
 
     /** This result, marked as what the search had when its time limit was reached. */
     public Segmentation stoppedAtTimeLimit(boolean stopped) {
-        return stopped == stoppedAtTimeLimit ? this : new Segmentation(this, stopped);
+        return stopped == stoppedAtTimeLimit ? this : new Segmentation(this, stopped, input);
+    }
+
+    /** This result, saying how its points were read from an image. */
+    public Segmentation withInput(InputReading reading) {
+        return new Segmentation(this, stoppedAtTimeLimit, reading);
+    }
+
+    /** How the points were read; {@link InputReading#POINTS} when they were given as points. */
+    public InputReading input() {
+        return input;
     }
 
     /**

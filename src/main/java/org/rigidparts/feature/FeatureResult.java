@@ -1,5 +1,6 @@
 package org.rigidparts.feature;
 
+import org.rigidparts.core.InputReading;
 import org.rigidparts.core.PreparedPair;
 import org.rigidparts.core.Segmentation;
 
@@ -17,6 +18,11 @@ public final class FeatureResult {
 
     public Segmentation segmentation() {
         return segmentation;
+    }
+
+    /** This run, its result saying how the points were read from an image. */
+    public FeatureResult withInput(InputReading input) {
+        return new FeatureResult(segmentation.withInput(input), prepared, diagnostics);
     }
 
     /** The cleaned poses; diagnostics index their object points. */

@@ -1,6 +1,7 @@
 package org.rigidparts.generate;
 
 import java.util.Random;
+import org.rigidparts.core.HullPixels;
 import org.rigidparts.core.IntList;
 
 /**
@@ -60,12 +61,15 @@ public final class HullRenderer {
 
     /**
      * Renders the pose's hull points, then adds {@code specks} noise points far
-     * from the object.
+     * from the object. A filled pose is drawn as its dense twin is, the same
+     * random numbers and all, and then gets its holes; its image is the whole
+     * silhouette with the specks, and its points are what
+     * {@link HullPixels} reads back from that image.
      */
     public RenderedPose render(ArticulatedModel model, Pose pose, Sampling sampling, int specks, Random rng) {
         int[] owner = paint(model, pose);
         IntList px = new IntList(), py = new IntList();
-        if (sampling == Sampling.DENSE) {
+        if (sampling == Sampling.DENSE || sampling == Sampling.FILLED) {
             boundaryPixels(owner, px, py);
         } else {
             tracedContour(owner, rng, px, py, sampling.minStep, sampling.maxStep);
@@ -75,7 +79,37 @@ public final class HullRenderer {
             labels.add(owner[py.get(i) * width + px.get(i)]);
         }
         addSpecks(owner, specks, sampling, rng, px, py, labels);
-        return new RenderedPose(width, height, px.toArray(), py.toArray(), labels.toArray(), joints(model, pose));
+        if (sampling == Sampling.FILLED) {
+            return filled(model, pose, owner, px, py, labels);
+        }
+        return new RenderedPose(width, height, px.toArray(), py.toArray(), labels.toArray(), joints(model, pose),
+                null);
+    }
+
+    /** The filled pose: the silhouette with its holes, and the specks (label 0 in the lists), as its image. */
+    private RenderedPose filled(ArticulatedModel model, Pose pose, int[] owner, IntList px, IntList py,
+            IntList labels) {
+        Holes.punch(owner, width, height, Holes.of(model), pose.partFrames(model));
+        boolean[] image = new boolean[owner.length];
+        for (int i = 0; i < owner.length; i++) {
+            image[i] = owner[i] != 0;
+        }
+        for (int i = 0; i < px.size(); i++) {
+            if (labels.get(i) == 0) {
+                image[py.get(i) * width + px.get(i)] = true;
+            }
+        }
+        HullPixels hull = HullPixels.of(image, width, height);
+        IntList hx = new IntList(), hy = new IntList(), truth = new IntList();
+        for (int i = 0; i < image.length; i++) {
+            if (hull.isHull(i)) {
+                hx.add(i % width);
+                hy.add(i / width);
+                truth.add(owner[i]);
+            }
+        }
+        return new RenderedPose(width, height, hx.toArray(), hy.toArray(), truth.toArray(), joints(model, pose),
+                image);
     }
 
     private boolean inside(int[] owner, int x, int y) {
@@ -248,7 +282,7 @@ public final class HullRenderer {
     private void addSpecks(int[] owner, int specks, Sampling sampling, Random rng, IntList px, IntList py,
             IntList labels) {
         int placed = 0, tries = 0;
-        int size = sampling == Sampling.DENSE ? 2 : 1;
+        int size = sampling == Sampling.DENSE || sampling == Sampling.FILLED ? 2 : 1;
         while (placed < specks && tries < 10000) {
             tries++;
             int x = 2 + rng.nextInt(width - 4), y = 2 + rng.nextInt(height - 4);

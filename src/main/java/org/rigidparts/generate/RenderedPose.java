@@ -1,5 +1,6 @@
 package org.rigidparts.generate;
 
+import org.rigidparts.core.IntList;
 import org.rigidparts.core.PointSet;
 
 /** One pose drawn as hull points, with the true part of every point and the true joints. */
@@ -10,14 +11,18 @@ public final class RenderedPose {
     private final int[] pointY;
     private final int[] truth;
     private final double[][] joints;
+    /** The pixels of the image, row by row, where they are not just the points (a filled pose); else null. */
+    private final boolean[] image;
 
-    RenderedPose(int width, int height, int[] pointX, int[] pointY, int[] truth, double[][] joints) {
+    RenderedPose(int width, int height, int[] pointX, int[] pointY, int[] truth, double[][] joints,
+            boolean[] image) {
         this.width = width;
         this.height = height;
         this.pointX = pointX;
         this.pointY = pointY;
         this.truth = truth;
         this.joints = joints;
+        this.image = image;
     }
 
     public int width() {
@@ -62,5 +67,25 @@ public final class RenderedPose {
             y[i] = pointY[i];
         }
         return new PointSet(x, y);
+    }
+
+    /** The pixels its image shows: the whole silhouette of a filled pose, else its points. */
+    public PointSet drawn() {
+        if (image == null) {
+            return points();
+        }
+        IntList x = new IntList(), y = new IntList();
+        for (int i = 0; i < image.length; i++) {
+            if (image[i]) {
+                x.add(i % width);
+                y.add(i / width);
+            }
+        }
+        double[] dx = new double[x.size()], dy = new double[y.size()];
+        for (int i = 0; i < dx.length; i++) {
+            dx[i] = x.get(i);
+            dy[i] = y.get(i);
+        }
+        return new PointSet(dx, dy);
     }
 }

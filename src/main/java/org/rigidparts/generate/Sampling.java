@@ -7,7 +7,16 @@ public enum Sampling {
     /** Points every 7 to 10 px along the hull, like the thesis's hand tracings (4.2.2). */
     TRACED(7, 10),
     /** Points every 3 to 6 px along the hull, as an outline sampled more finely than by hand. */
-    SPARSE(3, 6);
+    SPARSE(3, 6),
+    /**
+     * The silhouette itself, filled, with holes in some parts (Holes), as a
+     * thresholded photo or a mask comes; its hull is what ImagePoints reads
+     * back: the boundary, and parts thinner than HullPixels.WIDEST_LINE whole.
+     */
+    FILLED(0, 0);
+
+    /** The kinds whose image is the hull itself, which the benchmark splits take in turn. */
+    static final Sampling[] HULLS = {DENSE, TRACED, SPARSE};
 
     public static final double TRACED_MIN_STEP = 7.0;
     public static final double TRACED_MAX_STEP = 10.0;

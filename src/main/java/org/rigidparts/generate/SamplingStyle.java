@@ -112,7 +112,7 @@ public final class SamplingStyle {
                 last = pixel;
             }
         }
-        return new RenderedPose(w, h, px.toArray(), py.toArray(), truth.toArray(), p.joints());
+        return new RenderedPose(w, h, px.toArray(), py.toArray(), truth.toArray(), p.joints(), null);
     }
 
     /**

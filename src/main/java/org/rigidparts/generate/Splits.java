@@ -89,13 +89,34 @@ public final class Splits {
         return out;
     }
 
+    /**
+     * The filled twins of a split's dense pairs among its first {@code pairs}:
+     * the same objects in the same poses, drawn as filled silhouettes with
+     * holes (Sampling.FILLED) and named "-filled" for "-dense".
+     */
+    public static List<CaseSpec> filledCases(Split split, int pairs) {
+        List<CaseSpec> out = new ArrayList<>();
+        for (int i = 0; i < pairs; i++) {
+            CaseSpec dense = spec(split, i);
+            if (dense.sampling == Sampling.DENSE) {
+                out.add(spec(split, i, true));
+            }
+        }
+        return out;
+    }
+
     /** Pair {@code index} of a split: family, tier and kind take turns, all else is drawn from its seed. */
     public static CaseSpec spec(Split split, int index) {
+        return spec(split, index, false);
+    }
+
+    private static CaseSpec spec(Split split, int index, boolean filledTwin) {
         ObjectFamilies.Family[] families = ObjectFamilies.Family.values();
         ObjectFamilies.Family family = families[index % families.length];
         Tier tier = Tier.values()[(index / families.length) % Tier.values().length];
-        Sampling sampling = Sampling.values()[(index / (families.length * Tier.values().length))
-                % Sampling.values().length];
+        Sampling drawnAs = Sampling.HULLS[(index / (families.length * Tier.values().length))
+                % Sampling.HULLS.length];
+        Sampling sampling = filledTwin ? Sampling.FILLED : drawnAs;
         long seed = split.base + index;
         Random rng = new Random(seed);
         ArticulatedModel unit = ObjectFamilies.draw(family, rng);
@@ -105,7 +126,9 @@ public final class Splits {
         double scale = size / PosePairs.restExtent(unit);
         ArticulatedModel model = unit.scaled(scale);
         Pose p1 = scaled(pair[0], scale), p2 = scaled(pair[1], scale);
-        SamplingStyle style = SamplingStyle.draw(rng, sampling);
+        // the twin draws its dense style too, so that the rest of the seed's numbers stay the same
+        SamplingStyle drawnStyle = SamplingStyle.draw(rng, drawnAs);
+        SamplingStyle style = filledTwin ? SamplingStyle.PLAIN : drawnStyle;
         int[] labels = trueLabels(model, still);
         int stillCount = 0;
         for (boolean s : still) {

@@ -14,7 +14,7 @@ import org.rigidparts.generate.GeneratedCase;
 import org.rigidparts.io.CsvTables;
 
 /**
- * A test case on disk: {@code <name>.tif} (2-slice 8-bit hull),
+ * A test case on disk: {@code <name>.tif} (2-slice 8-bit hull, or silhouette for a filled case),
  * {@code <name>-truth.tif} (2-slice 16-bit true labels) and
  * {@code <name>-truth.csv} (true joints in both slices).
  */
@@ -152,7 +152,7 @@ public final class CaseFiles {
         String name = c.spec().name();
         PointSet p1 = c.pose(1).points(), p2 = c.pose(2).points();
         GroundTruth truth = c.truth();
-        return new ImagePlus[] {StackFiles.hullStack(name, c.width(), c.height(), p1, p2),
+        return new ImagePlus[] {StackFiles.hullStack(name, c.width(), c.height(), c.pose(1).drawn(), c.pose(2).drawn()),
             StackFiles.labelStack(name + "-truth", c.width(), c.height(), p1, p2, truth.labels(1), truth.labels(2))};
     }
 }

@@ -3,25 +3,52 @@ package org.rigidparts.imagej;
 import ij.ImagePlus;
 import ij.ImageStack;
 import ij.process.ImageProcessor;
+import org.rigidparts.core.HullPixels;
 import org.rigidparts.core.InputException;
+import org.rigidparts.core.InputReading;
 import org.rigidparts.core.PointSet;
 
 /**
- * Adapter from an ImageJ stack to the two point sets of a pose pair. A point
- * is a black pixel: darker than mid-grey for 8-bit and RGB (luminance below
- * 128, so anti-aliased or JPEG-stained tracings still load), below the middle
- * of the stack's value range for 16-bit. An inverted LUT swaps black and white.
- * The image is only read, never changed.
+ * Adapter from an ImageJ stack to the two point sets of a pose pair. A pixel
+ * is dark when darker than mid-grey as shown: luminance below 128 for 8-bit
+ * and RGB (so anti-aliased or JPEG-stained tracings still load), below the
+ * middle of the stack's value range for 16-bit, with an inverting LUT
+ * swapping dark and light. The object is the shade the image border mostly
+ * is not: dark hulls or silhouettes on white, or light ones on black. Lines
+ * are kept as drawn and filled regions give their boundary
+ * ({@link HullPixels}). The image is only read, never changed.
  */
 public final class ImagePoints {
-    /** A slice with more than this share of point pixels is not a hull on white. */
-    static final double MAX_POINT_SHARE = 0.5;
-
     private ImagePoints() {
+    }
+
+    /** The poses of a two-slice stack and how they were read. */
+    public static final class Reading {
+        private final PointSet[] poses;
+        private final InputReading input;
+
+        Reading(PointSet[] poses, InputReading input) {
+            this.poses = poses;
+            this.input = input;
+        }
+
+        /** The points of slice 1 and slice 2. */
+        public PointSet[] poses() {
+            return poses.clone();
+        }
+
+        public InputReading input() {
+            return input;
+        }
     }
 
     /** The points of slice 1 and slice 2 of a two-slice stack. */
     public static PointSet[] fromStack(ImagePlus imp) {
+        return read(imp).poses;
+    }
+
+    /** The points of both slices of a two-slice stack, with how they were read. */
+    public static Reading read(ImagePlus imp) {
         if (imp == null) {
             throw new InputException("No image is open.");
         }
@@ -30,15 +57,40 @@ public final class ImagePoints {
             throw new InputException(String.format(
                     "The image has %d slice%s; exactly 2 (one per pose) are needed.", n, n == 1 ? "" : "s"));
         }
-        return new PointSet[] {fromSlice(imp, 1), fromSlice(imp, 2)};
-    }
-
-    /** The points of one slice (1-based). */
-    public static PointSet fromSlice(ImagePlus imp, int slice) {
-        int type = imp.getType();
-        if (type == ImagePlus.GRAY32) {
+        if (imp.getType() == ImagePlus.GRAY32) {
             throw new InputException("32-bit images are not supported; convert to 8-bit with black points on white.");
         }
+        ImageStack stack = imp.getStack();
+        int w = imp.getWidth(), h = imp.getHeight();
+        boolean[][] dark = {dark(imp, 1), dark(imp, 2)};
+        boolean lightOnDark = mostlyDarkBorder(dark, w, h);
+        PointSet[] poses = new PointSet[2];
+        int[] objects = new int[2], filled = new int[2], kept = new int[2];
+        for (int s = 0; s < 2; s++) {
+            boolean[] object = dark[s];
+            if (lightOnDark) {
+                for (int i = 0; i < object.length; i++) {
+                    object[i] = !object[i];
+                }
+            }
+            HullPixels hull = HullPixels.of(object, w, h);
+            if (hull.objectPixels() == 0 || hull.objectPixels() == w * h) {
+                throw new InputException("Slice " + (s + 1) + " is empty: "
+                        + (hull.objectPixels() == 0 ? "it has no " + (lightOnDark ? "white" : "black") + " pixels."
+                                : "every pixel has the same shade."));
+            }
+            poses[s] = hull.points(w);
+            objects[s] = hull.objectPixels();
+            filled[s] = hull.filledPixels();
+            kept[s] = hull.hullPixels();
+        }
+        boolean invertedLut = imp.isInvertedLut() || stack.getProcessor(1).isInvertedLut();
+        return new Reading(poses, new InputReading(lightOnDark, invertedLut, objects, filled, kept));
+    }
+
+    /** Whether each pixel of one slice (1-based) is dark as shown. */
+    private static boolean[] dark(ImagePlus imp, int slice) {
+        int type = imp.getType();
         ImageStack stack = imp.getStack();
         ImageProcessor ip = stack.getProcessor(slice);
         boolean inverted = imp.isInvertedLut() || ip.isInvertedLut();
@@ -51,36 +103,29 @@ public final class ImagePoints {
             cut = 0.5 * (range[0] + range[1]);
         }
         int w = ip.getWidth(), h = ip.getHeight();
-        int count = 0;
-        boolean[] black = new boolean[w * h];
+        boolean[] dark = new boolean[w * h];
         for (int y = 0; y < h; y++) {
             for (int x = 0; x < w; x++) {
                 double v = value(ip, type, x, y);
-                boolean dark = inverted ? v >= cut : v < cut;
-                if (dark) {
-                    black[y * w + x] = true;
-                    count++;
+                dark[y * w + x] = inverted ? v >= cut : v < cut;
+            }
+        }
+        return dark;
+    }
+
+    /** Whether most pixels on the border of both slices are dark: then the object is light. */
+    private static boolean mostlyDarkBorder(boolean[][] dark, int w, int h) {
+        long darkCount = 0, all = 0;
+        for (boolean[] d : dark) {
+            for (int i = 0; i < d.length; i++) {
+                int x = i % w, y = i / w;
+                if (x == 0 || y == 0 || x == w - 1 || y == h - 1) {
+                    all++;
+                    darkCount += d[i] ? 1 : 0;
                 }
             }
         }
-        if (count == 0) {
-            throw new InputException("Slice " + slice + " is empty: it has no black pixels.");
-        }
-        if (count > MAX_POINT_SHARE * w * h) {
-            throw new InputException(String.format(
-                    "Slice %d is mostly black (%.0f%% of its pixels); expected black hull points on white.",
-                    slice, 100.0 * count / (w * h)));
-        }
-        double[] px = new double[count], py = new double[count];
-        int k = 0;
-        for (int i = 0; i < black.length; i++) {
-            if (black[i]) {
-                px[k] = i % w;
-                py[k] = i / w;
-                k++;
-            }
-        }
-        return new PointSet(px, py);
+        return 2 * darkCount > all;
     }
 
     private static double value(ImageProcessor ip, int type, int x, int y) {

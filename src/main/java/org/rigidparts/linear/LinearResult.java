@@ -1,5 +1,6 @@
 package org.rigidparts.linear;
 
+import org.rigidparts.core.InputReading;
 import org.rigidparts.core.Segmentation;
 
 /** A linear-pipeline run: the result, and the leaf of the cluster tree of every input point (0 = noise). */
@@ -16,6 +17,11 @@ public final class LinearResult {
 
     public Segmentation segmentation() {
         return segmentation;
+    }
+
+    /** This run, its result saying how the points were read from an image. */
+    public LinearResult withInput(InputReading input) {
+        return new LinearResult(segmentation.withInput(input), leaves1, leaves2);
     }
 
     /** Leaf (sub cluster, 1-based) of each input point of pose 1 or 2, in the order of Algorithm 3.2. */

@@ -26,6 +26,7 @@ public final class ResultTables {
             table.addValue("dy", p.transform().ty());
             table.addValue("Residual", p.residual());
             table.addValue("Stopped at time limit", s.stoppedAtTimeLimit() ? "yes" : "no");
+            table.addValue("Input", s.input().polarityLabel() + ", " + s.input().hullLabel());
         }
     }
 

@@ -14,6 +14,7 @@ import java.util.Locale;
 import org.rigidparts.Method;
 import org.rigidparts.RigidParts;
 import org.rigidparts.core.InputException;
+import org.rigidparts.core.InputReading;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.Segmentation;
@@ -47,18 +48,20 @@ public final class RigidPartsMacro {
 
     /** As {@link #segment}, with what each pipeline saw: a FeatureResult or a LinearResult per method. */
     static List<Object> analyse(ImagePlus imp, PluginOptions o, ProgressListener progress) {
-        PointSet[] poses = ImagePoints.fromStack(imp);
+        ImagePoints.Reading reading = ImagePoints.read(imp);
+        PointSet[] poses = reading.poses();
+        InputReading input = reading.input();
         List<Object> out = new ArrayList<>();
         if (o.method.equals("energy")) {
             // issue 40's method in progress: it has no stages of its own to draw
-            out.add(RigidParts.segment(poses[0], poses[1], Method.ENERGY, o.options, progress));
+            out.add(RigidParts.segment(poses[0], poses[1], Method.ENERGY, o.options, progress).withInput(input));
             return out;
         }
         if (!o.method.equals("linear")) {
-            out.add(FeaturePipeline.analyse(poses[0], poses[1], o.options, progress));
+            out.add(FeaturePipeline.analyse(poses[0], poses[1], o.options, progress).withInput(input));
         }
         if (!o.method.equals("feature")) {
-            out.add(LinearPipeline.analyse(poses[0], poses[1], o.options, progress));
+            out.add(LinearPipeline.analyse(poses[0], poses[1], o.options, progress).withInput(input));
         }
         return out;
     }
@@ -175,6 +178,9 @@ public final class RigidPartsMacro {
             }
             ResultTables.addParts(parts, s);
             ResultTables.addJoints(joints, s);
+            if (k == 0 && !s.input().note().isEmpty()) {
+                IJ.log("Rigid Parts: " + imp.getTitle() + ": " + s.input().describe());
+            }
             IJ.log(summaryLine(imp, s));
             if (o.labelStack) {
                 ImagePlus labels = StackFiles.labelStack(imp.getShortTitle() + "-labels-" + s.method(),
@@ -253,8 +259,9 @@ public final class RigidPartsMacro {
     }
 
     static String summaryLine(ImagePlus imp, Segmentation s) {
-        return String.format(Locale.ROOT, "Rigid Parts (%s) on %s: %d parts, %d joints, resolution %.2f px%s",
-                s.method(), imp.getTitle(), s.parts().size(), s.joints().size(), s.resolution(), s.confidenceNote());
+        return String.format(Locale.ROOT, "Rigid Parts (%s) on %s: %d parts, %d joints, resolution %.2f px%s%s",
+                s.method(), imp.getTitle(), s.parts().size(), s.joints().size(), s.resolution(), s.input().note(),
+                s.confidenceNote());
     }
 
     private static String summary(ImagePlus imp, List<Segmentation> results) {

@@ -59,7 +59,7 @@ class MainTest {
         assertEquals(CsvTables.PARTS_HEADER, parts.get(0));
         assertEquals(11, parts.size(), parts.toString());
         for (String row : parts.subList(1, parts.size())) {
-            assertTrue(row.endsWith(",no"), "stopped at the time limit: " + row);
+            assertTrue(row.endsWith(",no,dark_on_light,lines"), "time limit, polarity, hull: " + row);
         }
         List<String> joints = Files.readAllLines(new File(dir, stem + "-joints.csv").toPath());
         assertEquals(CsvTables.JOINTS_HEADER, joints.get(0));
@@ -123,7 +123,7 @@ class MainTest {
         List<String> parts = Files.readAllLines(new File(dir, "puppet-arms-traced-parts.csv").toPath());
         assertTrue(parts.size() >= 2, parts.toString());
         for (String row : parts.subList(1, parts.size())) {
-            assertTrue(row.endsWith(",yes"), row);
+            assertTrue(row.endsWith(",yes,dark_on_light,lines"), row);
         }
         File csv = new File(dir, "scores.csv");
         out.reset();

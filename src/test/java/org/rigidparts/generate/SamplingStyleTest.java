@@ -23,7 +23,7 @@ class SamplingStyleTest {
             y.add(20);
             t.add(i < 50 ? 1 : 2);
         }
-        return new RenderedPose(130, 40, x.toArray(), y.toArray(), t.toArray(), new double[0][]);
+        return new RenderedPose(130, 40, x.toArray(), y.toArray(), t.toArray(), new double[0][], null);
     }
 
     @Test

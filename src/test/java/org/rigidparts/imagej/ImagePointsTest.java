@@ -3,6 +3,7 @@ package org.rigidparts.imagej;
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import ij.ImagePlus;
 import ij.ImageStack;
@@ -95,12 +96,60 @@ class ImagePointsTest {
         assertEquals("Slice 2 is empty: it has no black pixels.",
                 assertThrows(InputException.class, () -> ImagePoints.fromStack(stack(a, empty))).getMessage());
         ByteProcessor black = new ByteProcessor(6, 6);
-        assertEquals("Slice 2 is mostly black (100% of its pixels); expected black hull points on white.",
+        assertEquals("Slice 2 is empty: every pixel has the same shade.",
                 assertThrows(InputException.class, () -> ImagePoints.fromStack(stack(a, black))).getMessage());
         ImagePlus floats = stack(new FloatProcessor(3, 3), new FloatProcessor(3, 3));
         assertEquals("32-bit images are not supported; convert to 8-bit with black points on white.",
                 assertThrows(InputException.class, () -> ImagePoints.fromStack(floats)).getMessage());
         assertEquals("No image is open.",
                 assertThrows(InputException.class, () -> ImagePoints.fromStack(null)).getMessage());
+    }
+
+    private static ByteProcessor filledDisc(int w, int h, boolean whiteOnBlack) {
+        ByteProcessor bp = white(w, h);
+        if (whiteOnBlack) {
+            bp.invert();
+        }
+        for (int y = 0; y < h; y++) {
+            for (int x = 0; x < w; x++) {
+                if ((x - 30) * (x - 30) + (y - 25) * (y - 25) <= 18 * 18) {
+                    bp.set(x, y, whiteOnBlack ? 255 : 0);
+                }
+            }
+        }
+        return bp;
+    }
+
+    @Test
+    void aFilledSilhouetteGivesItsBoundaryAndSaysSo() {
+        ByteProcessor a = filledDisc(60, 50, false), b = filledDisc(60, 50, false);
+        b.set(55, 45, 0); // a speck is a line: kept
+        ImagePoints.Reading r = ImagePoints.read(stack(a, b));
+        PointSet p = r.poses()[0];
+        for (int i = 0; i < p.size(); i++) {
+            double d = Math.hypot(p.x(i) - 30, p.y(i) - 25);
+            assertTrue(d > 16 && d <= 18, "a boundary pixel, not " + p.x(i) + "," + p.y(i));
+        }
+        assertTrue(p.size() > 90 && p.size() < 160, p.size() + " boundary points");
+        assertEquals(p.size() + 1, r.poses()[1].size());
+        assertEquals("filled", r.input().hullLabel());
+        assertEquals("dark_on_light", r.input().polarityLabel());
+        assertTrue(r.input().describe().startsWith("Input: dark object on a light background; slice 1: filled, "),
+                r.input().describe());
+    }
+
+    @Test
+    void whiteOnBlackReadsAsBlackOnWhite() {
+        PointSet[] dark = ImagePoints.fromStack(stack(filledDisc(60, 50, false), filledDisc(60, 50, false)));
+        ImagePoints.Reading light = ImagePoints.read(stack(filledDisc(60, 50, true), filledDisc(60, 50, true)));
+        assertArrayEquals(dark[0].xs(), light.poses()[0].xs());
+        assertArrayEquals(dark[1].ys(), light.poses()[1].ys());
+        assertEquals("light_on_dark", light.input().polarityLabel());
+        ByteProcessor a = new ByteProcessor(8, 8), b = new ByteProcessor(8, 8);
+        a.set(3, 3, 255);
+        b.set(4, 4, 255);
+        PointSet[] p = ImagePoints.fromStack(stack(a, b));
+        assertEquals(3, p[0].x(0), 0);
+        assertEquals(1, p[1].size());
     }
 }
