@@ -15,7 +15,7 @@ import org.rigidparts.core.PreparedPair;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.feature.FeatureResult;
 import org.rigidparts.linear.LinearResult;
-import org.rigidparts.render.Palette;
+import org.rigidparts.render.PartColours;
 
 /**
  * The optional overlays that show how a result came about, as the thesis's
@@ -44,6 +44,7 @@ public final class DebugOverlay {
 
     public static void addLinear(Overlay overlay, LinearResult r) {
         Segmentation s = r.segmentation();
+        PartColours colours = PartColours.of(s);
         for (int pose = 1; pose <= 2; pose++) {
             PointSet pts = s.points(pose);
             for (Part part : s.parts()) {
@@ -58,7 +59,7 @@ public final class DebugOverlay {
                 }
                 double dx = half * Math.cos(m.orientation()), dy = half * Math.sin(m.orientation());
                 Line axis = new Line(m.centroidX() - dx, m.centroidY() - dy, m.centroidX() + dx, m.centroidY() + dy);
-                axis.setStrokeColor(new Color(Palette.rgb(part.id())));
+                axis.setStrokeColor(new Color(colours.rgb(part.id())));
                 axis.setStrokeWidth(1.5);
                 add(overlay, axis, "linear axis part " + part.id(), pose);
             }

@@ -1,21 +1,21 @@
 package org.rigidparts.plugin;
 
 import ij.process.LUT;
-import org.rigidparts.render.Palette;
+import org.rigidparts.render.PartColours;
 
 /**
- * A categorical LUT for label stacks in the spirit of Glasbey's: 0 black,
- * every label in its part colour of the overlay, so that stack and overlay
- * agree. Labels repeat the palette beyond its length.
+ * A categorical LUT for a result's label stack: 0 black, every label in its
+ * part's colour of the overlay (PartColours), so that stack and overlay
+ * agree.
  */
 public final class LabelLut {
     private LabelLut() {
     }
 
-    public static LUT create() {
+    public static LUT create(PartColours colours) {
         byte[] r = new byte[256], g = new byte[256], b = new byte[256];
         for (int i = 1; i < 256; i++) {
-            int c = Palette.rgb(i);
+            int c = colours.rgb(i);
             r[i] = (byte) (c >> 16);
             g[i] = (byte) (c >> 8);
             b[i] = (byte) c;

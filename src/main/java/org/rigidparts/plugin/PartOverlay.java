@@ -2,96 +2,111 @@ package org.rigidparts.plugin;
 
 import ij.gui.OvalRoi;
 import ij.gui.Overlay;
-import ij.gui.ImageRoi;
 import ij.gui.Roi;
+import ij.gui.ShapeRoi;
+import ij.gui.TextRoi;
 import java.awt.Color;
+import java.awt.Font;
+import java.awt.geom.Ellipse2D;
+import java.awt.geom.GeneralPath;
+import java.awt.geom.Rectangle2D;
 import org.rigidparts.core.Joint;
 import org.rigidparts.core.Part;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.Segmentation;
-import org.rigidparts.render.Palette;
+import org.rigidparts.render.FigureScale;
+import org.rigidparts.render.PartColours;
 
 /**
- * A segmentation as an ImageJ overlay, without touching the pixels: for every
- * part and slice one image ROI that paints its points in the part's colour
- * (the same colour in both slices), and every joint as a circle in both
- * slices. Each ROI is bound to
- * its slice with setPosition, so scrolling shows each pose's own overlay.
+ * A segmentation as an ImageJ overlay, without touching the pixels: per
+ * part and slice a selection of its points filled in the part's colour (the
+ * same in both slices), so that Overlay > To ROI Manager gives selections
+ * one can measure; the part's number at its centre; every joint as a ring
+ * with its number. Each ROI is bound to its slice with setPosition. Sizes
+ * grow with the object (FigureScale), so a large image zoomed out still
+ * shows them.
  */
 public final class PartOverlay {
+    /** Hull spacing, px, up to which every pixel of the hull is a point (a dense hull). */
+    static final double DENSE_SPACING = 1.5;
+
     private PartOverlay() {
     }
 
     public static Overlay of(Segmentation s) {
         Overlay overlay = new Overlay();
-        double ring = Math.max(6.0, 1.5 * s.resolution());
+        PartColours colours = PartColours.of(s);
+        FigureScale scale = FigureScale.of(s);
+        Font font = new Font(Font.SANS_SERIF, Font.BOLD, scale.fontSize());
         for (int pose = 1; pose <= 2; pose++) {
-            PointSet p = s.points(pose);
             for (Part part : s.parts()) {
-                Roi roi = partRoi(s, pose, part.id());
-                if (roi != null) {
-                    roi.setName(String.format("%s part %d, slice %d", s.method(), part.id(), pose));
-                    roi.setPosition(pose);
-                    overlay.add(roi);
+                Color colour = new Color(colours.rgb(part.id()));
+                Roi roi = partRoi(s, pose, part.id(), scale, colour);
+                if (roi == null) {
+                    continue;
                 }
+                roi.setName(String.format("%s part %d, slice %d", s.method(), part.id(), pose));
+                roi.setPosition(pose);
+                overlay.add(roi);
+                double[] at = scale.labelPosition(s, pose, part.id());
+                overlay.add(text(String.valueOf(part.id()), at[0], at[1], font, colour,
+                        String.format("%s part %d number, slice %d", s.method(), part.id(), pose), pose));
             }
+            double ring = scale.ringRadius();
             for (Joint j : s.joints()) {
-                Roi c = new OvalRoi(j.x(pose) - ring, j.y(pose) - ring, 2 * ring, 2 * ring);
+                Roi c = new OvalRoi(j.x(pose) + 0.5 - ring, j.y(pose) + 0.5 - ring, 2 * ring, 2 * ring);
                 c.setStrokeColor(Color.BLACK);
-                c.setStrokeWidth(2);
+                c.setStrokeWidth(scale.strokeWidth());
                 c.setName(String.format("%s joint %d (parts %d-%d), slice %d", s.method(), j.id(), j.partA(),
                         j.partB(), pose));
                 c.setPosition(pose);
                 overlay.add(c);
+                overlay.add(text("J" + j.id(), j.x(pose) + 1.2 * ring, j.y(pose) - 1.2 * ring, font.deriveFont(
+                        Font.PLAIN, 0.8f * scale.fontSize()), Color.BLACK,
+                        String.format("%s joint %d number, slice %d", s.method(), j.id(), pose), pose));
             }
         }
         return overlay;
     }
 
+    /** A label centred on (x, y). */
+    private static Roi text(String label, double x, double y, Font font, Color colour, String name, int pose) {
+        TextRoi t = new TextRoi(0, 0, label, font);
+        t.setAntiAlias(true);
+        java.awt.Rectangle r = t.getBounds();
+        t.setLocation(x - r.width / 2.0, y - r.height / 2.0);
+        t.setStrokeColor(colour);
+        t.setName(name);
+        t.setPosition(pose);
+        return t;
+    }
+
     /**
-     * The points of one part in one slice as a small transparent picture over
-     * their bounding box: each point a dot in the part's colour, 3 px wide on
-     * a dense hull (it covers the black pixels) and 5 px on a tracing. ImageJ's
-     * point markers carry black borders, which drown a dense hull's colours.
+     * The points of one part in one slice as one composite selection: a
+     * pixel square per point of a dense hull, so that the selection is
+     * exactly the part's pixels, and a dot as wide as FigureScale's on a
+     * sparser one; filled in the part's colour, with none of the black
+     * borders of ImageJ's point markers, which drown a dense hull's colours.
+     * Null when the part has no point there.
      */
-    private static Roi partRoi(Segmentation s, int pose, int id) {
+    private static Roi partRoi(Segmentation s, int pose, int id, FigureScale scale, Color colour) {
         PointSet p = s.points(pose);
-        int half = s.resolution() <= 1.5 ? 1 : 2;
-        int minX = Integer.MAX_VALUE, minY = Integer.MAX_VALUE, maxX = Integer.MIN_VALUE, maxY = Integer.MIN_VALUE;
-        for (int i = 0; i < p.size(); i++) {
-            if (s.label(pose, i) == id) {
-                minX = Math.min(minX, (int) p.x(i));
-                minY = Math.min(minY, (int) p.y(i));
-                maxX = Math.max(maxX, (int) p.x(i));
-                maxY = Math.max(maxY, (int) p.y(i));
-            }
-        }
-        if (minX == Integer.MAX_VALUE) {
-            return null;
-        }
-        int ox = minX - half, oy = minY - half;
-        int w = maxX - minX + 1 + 2 * half, h = maxY - minY + 1 + 2 * half;
-        int argb = 0xFF000000 | Palette.rgb(id);
-        int[] pixels = new int[w * h];
+        double d = s.resolution() <= DENSE_SPACING ? 1 : scale.dotDiameter();
+        GeneralPath path = new GeneralPath();
+        boolean any = false;
         for (int i = 0; i < p.size(); i++) {
             if (s.label(pose, i) != id) {
                 continue;
             }
-            int cx = (int) p.x(i) - ox, cy = (int) p.y(i) - oy;
-            for (int dy = -half; dy <= half; dy++) {
-                for (int dx = -half; dx <= half; dx++) {
-                    if (half < 2 || dx * dx + dy * dy <= 5) {
-                        pixels[(cy + dy) * w + cx + dx] = argb;
-                    }
-                }
-            }
+            double x = Math.round(p.x(i)) + 0.5 - d / 2, y = Math.round(p.y(i)) + 0.5 - d / 2;
+            path.append(d <= 1 ? new Rectangle2D.Double(x, y, d, d) : new Ellipse2D.Double(x, y, d, d), false);
+            any = true;
         }
-        java.awt.image.BufferedImage img = new java.awt.image.BufferedImage(w, h,
-                java.awt.image.BufferedImage.TYPE_INT_ARGB);
-        img.setRGB(0, 0, w, h, pixels, 0, w);
-        ImageRoi roi = new ImageRoi(ox, oy, img);
-        roi.setZeroTransparent(false);
-        roi.setStrokeColor(new Color(Palette.rgb(id)));
+        if (!any) {
+            return null;
+        }
+        ShapeRoi roi = new ShapeRoi(path);
+        roi.setFillColor(colour);
         return roi;
     }
 }

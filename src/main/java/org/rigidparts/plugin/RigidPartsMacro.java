@@ -6,6 +6,7 @@ import ij.ImageStack;
 import ij.WindowManager;
 import ij.gui.Overlay;
 import ij.measure.ResultsTable;
+import ij.process.LUT;
 import java.io.File;
 import java.io.IOException;
 import java.util.ArrayList;
@@ -27,6 +28,7 @@ import org.rigidparts.imagej.ImagePoints;
 import org.rigidparts.imagej.ResultFiles;
 import org.rigidparts.imagej.StackFiles;
 import org.rigidparts.io.FailureReport;
+import org.rigidparts.render.PartColours;
 
 /**
  * The GUI-free entry point for macros and scripts: segment an image with the
@@ -185,8 +187,9 @@ public final class RigidPartsMacro {
             if (o.labelStack) {
                 ImagePlus labels = StackFiles.labelStack(imp.getShortTitle() + "-labels-" + s.method(),
                         imp.getWidth(), imp.getHeight(), s);
-                labels.getProcessor().setLut(LabelLut.create());
-                labels.getStack().setColorModel(LabelLut.create());
+                LUT lut = LabelLut.create(PartColours.of(s));
+                labels.getProcessor().setLut(lut);
+                labels.getStack().setColorModel(lut);
                 labels.setDisplayRange(0, 255);
                 labels.show();
             }

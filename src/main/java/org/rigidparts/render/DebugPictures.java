@@ -57,11 +57,12 @@ public final class DebugPictures {
         BufferedImage img = canvas(width, height);
         Graphics2D g = graphics(img);
         Segmentation s = r.segmentation();
+        PartColours colours = PartColours.of(s);
         dots(g, s.points(2), 0, new Color(0xCCCCCC), 4);
         PointSet p1 = s.points(1);
         for (Part part : s.parts()) {
             RigidTransform t = part.transform();
-            g.setColor(new Color(Palette.rgb(part.id())));
+            g.setColor(new Color(colours.rgb(part.id())));
             for (int i = 0; i < p1.size(); i++) {
                 if (s.label(1, i) == part.id()) {
                     double x = t.applyX(p1.x(i), p1.y(i)), y = t.applyY(p1.x(i), p1.y(i));

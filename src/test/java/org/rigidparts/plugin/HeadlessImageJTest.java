@@ -53,8 +53,8 @@ class HeadlessImageJTest {
                 "run('Segment Rigid Parts...', 'method=linear results_tables');",
                 "File.saveString('' + Overlay.size + '\\n' + nSlices, args[1]);");
         List<String> lines = runMacro(macro.replace('\'', '"'), input + "|" + out);
-        // linear on the 3-part chain: 3 parts and 2 joints in each of the 2 slices
-        assertEquals("10", lines.get(0));
+        // linear on the 3-part chain, in each of the 2 slices: 3 parts and their numbers, 2 joints and theirs
+        assertEquals("20", lines.get(0));
         assertEquals("2", lines.get(1));
         // the Log's summary, and nothing else: no error, no warning, no trace
         assertEquals("Rigid Parts (linear) on chain3-dense.tif: 3 parts, 2 joints, resolution 1.00 px",

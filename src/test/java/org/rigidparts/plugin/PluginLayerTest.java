@@ -8,8 +8,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import ij.ImagePlus;
 import ij.gui.OvalRoi;
 import ij.gui.Overlay;
-import ij.gui.ImageRoi;
 import ij.gui.Roi;
+import ij.gui.ShapeRoi;
+import ij.gui.TextRoi;
 import ij.measure.ResultsTable;
 import java.io.File;
 import java.util.HashMap;
@@ -58,7 +59,7 @@ class PluginLayerTest {
     }
 
     @Test
-    void overlayHasOneRoiGroupPerPartPerSliceInMatchingColours() {
+    void overlayHasAMeasurableSelectionAndANumberPerPartPerSliceInMatchingColours() {
         ImagePlus imp = chain();
         byte[] before = ((byte[]) imp.getStack().getPixels(1)).clone();
         List<Segmentation> results = RigidPartsMacro.segment(imp, PluginOptions.parse("method=feature"),
@@ -66,21 +67,31 @@ class PluginLayerTest {
         Segmentation s = results.get(0);
         Overlay overlay = PartOverlay.of(s);
         Map<String, java.awt.Color> colour = new HashMap<>();
-        int points = 0, circles = 0;
+        int selections = 0, numbers = 0, circles = 0;
         for (Roi roi : overlay.toArray()) {
             assertTrue(roi.getPosition() == 1 || roi.getPosition() == 2);
-            if (roi instanceof ImageRoi) {
-                points++;
+            if (roi instanceof ShapeRoi) {
+                selections++;
                 String part = roi.getName().replaceAll(", slice \\d", "");
-                java.awt.Color c = colour.putIfAbsent(part, roi.getStrokeColor());
+                java.awt.Color c = colour.putIfAbsent(part, roi.getFillColor());
                 if (c != null) {
-                    assertEquals(c, roi.getStrokeColor(), "part colours differ between slices: " + part);
+                    assertEquals(c, roi.getFillColor(), "part colours differ between slices: " + part);
                 }
+                // a dense hull's selection is exactly its part's pixels
+                int id = Integer.parseInt(part.replaceAll(".* part ", ""));
+                int pose = roi.getPosition(), own = 0;
+                for (int i = 0; i < s.points(pose).size(); i++) {
+                    own += s.label(pose, i) == id ? 1 : 0;
+                }
+                assertEquals(own, roi.getContainedPoints().length, roi.getName());
+            } else if (roi instanceof TextRoi) {
+                numbers++;
             } else if (roi instanceof OvalRoi) {
                 circles++;
             }
         }
-        assertEquals(2 * s.parts().size(), points);
+        assertEquals(2 * s.parts().size(), selections);
+        assertEquals(2 * s.parts().size() + 2 * s.joints().size(), numbers);
         assertEquals(2 * s.joints().size(), circles);
         assertArrayEquals(before, (byte[]) imp.getStack().getPixels(1), "the pixels must not change");
     }
