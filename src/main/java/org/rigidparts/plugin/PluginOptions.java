@@ -72,7 +72,25 @@ public final class PluginOptions {
                 false);
         // a plain text field: a headless ImageJ has no folder chooser to attach to it
         gd.addStringField("Save_to folder (label stack, tables, picture; empty: none)", "", 24);
-        gd.addMessage("'auto' derives a value from the resolution; see docs/parameters.md.");
+        gd.addMessage("'auto' derives a value from the data; Help explains every field.");
+        gd.addHelp(help());
+    }
+
+    /** The dialog's help, an HTML page in the jar, which ImageJ shows in a window of its own. */
+    static String help() {
+        try (java.io.InputStream in = PluginOptions.class.getResourceAsStream("dialog-help.html")) {
+            if (in == null) {
+                return "<html>The help page is missing from this jar.</html>";
+            }
+            java.io.ByteArrayOutputStream out = new java.io.ByteArrayOutputStream();
+            byte[] buffer = new byte[4096];
+            for (int n; (n = in.read(buffer)) > 0;) {
+                out.write(buffer, 0, n);
+            }
+            return new String(out.toByteArray(), java.nio.charset.StandardCharsets.UTF_8);
+        } catch (java.io.IOException e) {
+            return "<html>The help page could not be read: " + e.getMessage() + "</html>";
+        }
     }
 
     /** Reads a shown dialog back into a macro options string, in field order. */

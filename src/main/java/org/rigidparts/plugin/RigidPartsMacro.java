@@ -50,7 +50,11 @@ public final class RigidPartsMacro {
 
     /** As {@link #segment}, with what each pipeline saw: a FeatureResult or a LinearResult per method. */
     static List<Object> analyse(ImagePlus imp, PluginOptions o, ProgressListener progress) {
-        ImagePoints.Reading reading = ImagePoints.read(imp);
+        return analyse(ImagePoints.read(imp), o, progress);
+    }
+
+    /** As {@link #analyse(ImagePlus, PluginOptions, ProgressListener)}, on a stack already read. */
+    static List<Object> analyse(ImagePoints.Reading reading, PluginOptions o, ProgressListener progress) {
         PointSet[] poses = reading.poses();
         InputReading input = reading.input();
         List<Object> out = new ArrayList<>();

@@ -10,6 +10,7 @@ import ij.plugin.PlugIn;
 import java.util.List;
 import org.rigidparts.core.CancelledException;
 import org.rigidparts.core.InputException;
+import org.rigidparts.imagej.ImagePoints;
 
 /** Plugins > Rigid Parts > Segment Rigid Parts...: the dialog over {@link RigidPartsMacro}. */
 public class SegmentRigidParts implements PlugIn {
@@ -28,6 +29,8 @@ public class SegmentRigidParts implements PlugIn {
             if (pair == null) {
                 return;
             }
+            // bad input (an empty slice, say) is told before the dialog, not after it
+            ImagePoints.Reading reading = ImagePoints.read(pair);
             GenericDialog gd = new GenericDialog("Segment Rigid Parts");
             PluginOptions.addTo(gd);
             gd.showDialog();
@@ -36,8 +39,9 @@ public class SegmentRigidParts implements PlugIn {
             }
             PluginOptions o = PluginOptions.parse(PluginOptions.read(gd));
             IJ.resetEscape();
-            List<Object> results = RigidPartsMacro.analyse(pair, o, IjProgress.INSTANCE);
+            List<Object> results = RigidPartsMacro.analyse(reading, o, IjProgress.INSTANCE);
             RigidPartsMacro.show(pair, results, o);
+            ResultWindows.tile(pair);
             RigidPartsMacro.save(pair, results, o);
             IJ.showProgress(1.0);
             IJ.showStatus("Rigid Parts: done");

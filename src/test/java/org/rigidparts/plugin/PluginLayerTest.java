@@ -59,6 +59,22 @@ class PluginLayerTest {
     }
 
     @Test
+    void theDialogsHelpIsInTheJarAndNamesEveryField() {
+        String help = PluginOptions.help();
+        assertTrue(help.startsWith("<html>") && help.endsWith("</html>\n"), help);
+        java.util.List<String> labels = new java.util.ArrayList<>(java.util.Arrays.asList("Method", "Distance",
+                "Layout", "Rotation", "Label_stack", "Results_tables", "Debug_overlays", "Save_to"));
+        for (String[] f : PluginOptions.NUMBERS) {
+            labels.add(f[0].split(" ")[0]);
+        }
+        for (String label : labels) {
+            String words = label.replace('_', ' ');
+            assertTrue(help.toLowerCase(java.util.Locale.ROOT).contains(words.toLowerCase(java.util.Locale.ROOT)),
+                    "help for " + words);
+        }
+    }
+
+    @Test
     void overlayHasAMeasurableSelectionAndANumberPerPartPerSliceInMatchingColours() {
         ImagePlus imp = chain();
         byte[] before = ((byte[]) imp.getStack().getPixels(1)).clone();
