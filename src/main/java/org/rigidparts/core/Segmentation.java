@@ -25,6 +25,8 @@ public final class Segmentation {
     private final int unlinkedSets;
     private final boolean stoppedAtTimeLimit;
     private final InputReading input;
+    /** Measured when first asked for: most results are only written once. */
+    private volatile Confidence confidence;
 
     /**
      * Below this share of explained points a segmentation is flagged as
@@ -128,41 +130,50 @@ public final class Segmentation {
     }
 
     /**
-     * How many sets of parts, beyond one, no joint links to the others: two
-     * touching parts are linked when their motions move some point of their
-     * contact alike, to within the limbs' thickness. Every part of an
-     * articulated object hangs on the rest, so a result with unlinked parts
-     * has most likely matched some limb to the wrong one. 0 when not measured.
+     * How many sets of parts, beyond one, no joint links to the others. The
+     * feature method links two touching parts when their motions move some
+     * point of their contact alike, to within the limbs' thickness; for the
+     * other methods it is the sets of the joint graph (see Confidence).
+     * Every part of an articulated object hangs on the rest, so a result with
+     * unlinked parts has most likely matched some limb to the wrong one, or
+     * cut the hull into pieces.
      */
     public int unlinkedSets() {
-        return unlinkedSets;
+        return Double.isNaN(explained) ? confidence().unlinkedSets() : unlinkedSets;
     }
 
     /**
      * Share of the object points of both poses whose part's motion carries
-     * them onto the other pose's hull within the residual threshold; NaN
-     * when the method does not measure it (the linear pipeline, the
-     * thesis's feature settings).
+     * them onto the other pose's hull within the residual threshold: the
+     * method's own measure where it has one (the feature and energy
+     * methods), else {@link Confidence}'s, which measures the same way.
      */
     public double explained() {
-        return explained;
+        return Double.isNaN(explained) ? confidence().explained() : explained;
+    }
+
+    /** Per-part shares of explained points, and the joint graph's sets, measured alike for every method. */
+    public Confidence confidence() {
+        Confidence c = confidence;
+        if (c == null) {
+            c = Confidence.of(this);
+            confidence = c;
+        }
+        return c;
     }
 
     /**
      * ", explained 93.2%", ", explained 71.0%: unreliable, ..." or ", explained
      * 95.0%, 2 groups of parts without a joint to the rest: unreliable, ...",
-     * with ", stopped at the time limit" where it did; empty when the share
-     * was not measured and the search was not stopped; for one-line summaries.
+     * with ", stopped at the time limit" where it did; for one-line summaries.
      */
     public String confidenceNote() {
         String stopped = stoppedAtTimeLimit ? ", " + TIME_LIMIT_NOTE : "";
-        if (Double.isNaN(explained)) {
-            return stopped;
-        }
-        String unlinked = unlinkedSets == 0 ? ""
-                : unlinkedSets == 1 ? ", 1 group of parts without a joint to the rest"
-                        : ", " + unlinkedSets + " groups of parts without a joint to the rest";
-        return String.format(java.util.Locale.ROOT, ", explained %.1f%%%s%s%s", 100 * explained, unlinked, stopped,
+        int sets = unlinkedSets();
+        String unlinked = sets == 0 ? ""
+                : sets == 1 ? ", 1 group of parts without a joint to the rest"
+                        : ", " + sets + " groups of parts without a joint to the rest";
+        return String.format(java.util.Locale.ROOT, ", explained %.1f%%%s%s%s", 100 * explained(), unlinked, stopped,
                 reliable() ? "" : ": unreliable, check the result");
     }
 
@@ -170,12 +181,11 @@ public final class Segmentation {
     public static final String TIME_LIMIT_NOTE = "stopped at the time limit";
 
     /**
-     * False when the explained share was measured and is below
-     * {@link #RELIABLE_SHARE}, or when some parts are not linked to the rest
-     * by a joint.
+     * False when the explained share is below {@link #RELIABLE_SHARE}, or
+     * when some parts are not linked to the rest by a joint.
      */
     public boolean reliable() {
-        return Double.isNaN(explained) || (explained >= RELIABLE_SHARE && unlinkedSets == 0);
+        return explained() >= RELIABLE_SHARE && unlinkedSets() == 0;
     }
 
     /** Name of the pipeline that produced this result, e.g. "linear". */

@@ -22,12 +22,14 @@ import org.rigidparts.eval.TrueJoint;
 /** The CSV tables of parts and joints, written and read with a fixed dot decimal separator. */
 public final class CsvTables {
     /**
-     * The last three columns are the same on every row: whether the search
-     * stopped at its time limit (yes or no), and how the image was read
-     * (InputReading: dark_on_light or light_on_dark; lines or filled).
+     * {@code explained} is the share of the part's points its motion
+     * explains (Confidence). The last four columns are the same on every row:
+     * whether the result is reliable and whether the search stopped at its
+     * time limit (yes or no), and how the image was read (InputReading:
+     * dark_on_light or light_on_dark; lines or filled).
      */
-    public static final String PARTS_HEADER =
-            "part,points1,points2,rotation_deg,tx,ty,residual,stopped_at_time_limit,polarity,hull";
+    public static final String PARTS_HEADER = "part,points1,points2,rotation_deg,tx,ty,residual,explained,reliable,"
+            + "stopped_at_time_limit,polarity,hull";
     public static final String JOINTS_HEADER = "joint,part_a,part_b,x1,y1,x2,y2";
     public static final String TRUE_JOINTS_HEADER = "joint,part_a,part_b,x1,y1,x2,y2,radius";
 
@@ -37,12 +39,12 @@ public final class CsvTables {
     public static void writeParts(File file, Segmentation s) throws IOException {
         try (Writer w = open(file)) {
             w.write(PARTS_HEADER + "\n");
-            String perStack = (s.stoppedAtTimeLimit() ? "yes" : "no") + "," + s.input().polarityLabel() + ","
-                    + s.input().hullLabel();
+            String perStack = (s.reliable() ? "yes" : "no") + "," + (s.stoppedAtTimeLimit() ? "yes" : "no") + ","
+                    + s.input().polarityLabel() + "," + s.input().hullLabel();
             for (Part p : s.parts()) {
-                w.write(String.format(Locale.ROOT, "%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%s%n", p.id(), p.pointsInPose1(),
+                w.write(String.format(Locale.ROOT, "%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%s%n", p.id(), p.pointsInPose1(),
                         p.pointsInPose2(), p.transform().angleDegrees(), p.transform().tx(), p.transform().ty(),
-                        p.residual(), perStack));
+                        p.residual(), s.confidence().part(p.id()), perStack));
             }
         }
     }

@@ -5,6 +5,7 @@ import ij.gui.Overlay;
 import ij.gui.Roi;
 import ij.gui.ShapeRoi;
 import ij.gui.TextRoi;
+import java.awt.BasicStroke;
 import java.awt.Color;
 import java.awt.Font;
 import java.awt.geom.Ellipse2D;
@@ -22,7 +23,9 @@ import org.rigidparts.render.PartColours;
  * part and slice a selection of its points filled in the part's colour (the
  * same in both slices), so that Overlay > To ROI Manager gives selections
  * one can measure; the part's number at its centre; every joint as a ring
- * with its number. Each ROI is bound to its slice with setPosition. Sizes
+ * with its number. A part whose motion explains less than
+ * Segmentation.RELIABLE_SHARE of its points gets a dashed box, and an
+ * unreliable result says so above the object. Each ROI is bound to its slice with setPosition. Sizes
  * grow with the object (FigureScale), so a large image zoomed out still
  * shows them.
  */
@@ -48,9 +51,20 @@ public final class PartOverlay {
                 roi.setName(String.format("%s part %d, slice %d", s.method(), part.id(), pose));
                 roi.setPosition(pose);
                 overlay.add(roi);
+                if (s.confidence().part(part.id()) < Segmentation.RELIABLE_SHARE) {
+                    overlay.add(doubtful(roi.getBounds(), scale, colour, String.format(
+                            "%s part %d explained %.0f%%, slice %d", s.method(), part.id(),
+                            100 * s.confidence().part(part.id()), pose), pose));
+                }
                 double[] at = scale.labelPosition(s, pose, part.id());
                 overlay.add(text(String.valueOf(part.id()), at[0], at[1], font, colour,
                         String.format("%s part %d number, slice %d", s.method(), part.id(), pose), pose));
+            }
+            if (!s.reliable()) {
+                double[] box = FigureScale.bounds(s);
+                overlay.add(text("unreliable, check the result", box[0] + 0.5 * (box[2] - box[0]),
+                        Math.max(scale.fontSize(), box[1] - scale.fontSize()), font, new Color(0xCC0000),
+                        String.format("%s unreliable, slice %d", s.method(), pose), pose));
             }
             double ring = scale.ringRadius();
             for (Joint j : s.joints()) {
@@ -67,6 +81,19 @@ public final class PartOverlay {
             }
         }
         return overlay;
+    }
+
+    /** A dashed box around a part whose motion explains too few of its points. */
+    private static Roi doubtful(java.awt.Rectangle r, FigureScale scale, Color colour, String name, int pose) {
+        double pad = 2 * scale.strokeWidth();
+        Roi box = new Roi(r.x - pad, r.y - pad, r.width + 2 * pad, r.height + 2 * pad);
+        float w = scale.strokeWidth(), dash = 4 * w;
+        box.setStroke(new BasicStroke(w, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10, new float[] {dash, dash},
+                0));
+        box.setStrokeColor(colour);
+        box.setName(name);
+        box.setPosition(pose);
+        return box;
     }
 
     /** A label centred on (x, y). */

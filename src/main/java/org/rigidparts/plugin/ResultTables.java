@@ -25,6 +25,8 @@ public final class ResultTables {
             table.addValue("dx", p.transform().tx());
             table.addValue("dy", p.transform().ty());
             table.addValue("Residual", p.residual());
+            table.addValue("Explained", s.confidence().part(p.id()));
+            table.addValue("Result reliable", s.reliable() ? "yes" : "no");
             table.addValue("Stopped at time limit", s.stoppedAtTimeLimit() ? "yes" : "no");
             table.addValue("Input", s.input().polarityLabel() + ", " + s.input().hullLabel());
         }

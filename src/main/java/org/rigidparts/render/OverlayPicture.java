@@ -23,7 +23,9 @@ import org.rigidparts.core.Segmentation;
  * white, cropped to the object with a margin and enlarged when it is small,
  * every point in its part's colour (PartColours, the same in both poses),
  * part numbers, joints as rings with their numbers, and a legend of part,
- * colour and rotation. Plain Java 2D, so it works headless and without
+ * colour, rotation and the share of its points its motion explains. A part
+ * that explains too few gets a dashed box, and an unreliable result says so
+ * at the top. Plain Java 2D, so it works headless and without
  * ImageJ.
  */
 public final class OverlayPicture {
@@ -70,6 +72,9 @@ public final class OverlayPicture {
             }
             g.setFont(font);
             for (Part part : s.parts()) {
+                if (s.confidence().part(part.id()) < Segmentation.RELIABLE_SHARE) {
+                    doubtful(g, s, pose, part.id(), ox, oy, k, unit, new Color(colours.rgb(part.id())));
+                }
                 double[] at = scale.labelPosition(s, pose, part.id());
                 if (!Double.isNaN(at[0])) {
                     centred(g, String.valueOf(part.id()), ox + at[0] * k, oy + at[1] * k,
@@ -90,9 +95,39 @@ public final class OverlayPicture {
                 centred(g, "J" + j.id(), x + 1.3 * ring, y - 1.3 * ring, Color.BLACK);
             }
         }
+        if (!s.reliable()) {
+            g.setFont(font);
+            centred(g, "unreliable, check the result", img.getWidth() / 2.0, font.getSize(), new Color(0xCC0000));
+        }
         legend.draw(g, cropH * k);
         g.dispose();
         return img;
+    }
+
+    /** A dashed box around a part whose motion explains too few of its points. */
+    private static void doubtful(Graphics2D g, Segmentation s, int pose, int id, double ox, double oy, int k,
+            double unit, Color colour) {
+        PointSet p = s.points(pose);
+        double minX = Double.POSITIVE_INFINITY, minY = Double.POSITIVE_INFINITY;
+        double maxX = Double.NEGATIVE_INFINITY, maxY = Double.NEGATIVE_INFINITY;
+        for (int i = 0; i < p.size(); i++) {
+            if (s.label(pose, i) == id) {
+                minX = Math.min(minX, p.x(i));
+                maxX = Math.max(maxX, p.x(i));
+                minY = Math.min(minY, p.y(i));
+                maxY = Math.max(maxY, p.y(i));
+            }
+        }
+        if (minX > maxX) {
+            return;
+        }
+        double pad = 3 * unit;
+        float w = (float) (1.5 * unit);
+        g.setStroke(new BasicStroke(w, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10, new float[] {4 * w, 4 * w},
+                0));
+        g.setColor(colour);
+        g.draw(new Rectangle2D.Double(ox + minX * k - pad, oy + minY * k - pad, (maxX - minX + 1) * k + 2 * pad,
+                (maxY - minY + 1) * k + 2 * pad));
     }
 
     /** Text centred on (x, y), with a thin white halo so that it reads over hull lines. */
@@ -122,7 +157,7 @@ public final class OverlayPicture {
             this.colours = colours;
             this.font = font.deriveFont(Font.PLAIN);
             int size = this.font.getSize();
-            cellWidth = 9 * size;
+            cellWidth = 11 * size;
             rowHeight = (int) Math.round(1.6 * size);
             columns = Math.max(1, width / cellWidth);
             int rows = (s.parts().size() + columns - 1) / columns;
@@ -139,7 +174,8 @@ public final class OverlayPicture {
                 g.setColor(Color.BLACK);
                 // rounded first, so that a small negative angle does not print as -0.0
                 double degrees = Math.round(10 * p.transform().angleDegrees()) / 10.0 + 0.0;
-                g.drawString(String.format(Locale.ROOT, "%d: %.1f\u00b0", p.id(), degrees),
+                g.drawString(String.format(Locale.ROOT, "%d: %.1f\u00b0, %.0f%%", p.id(), degrees,
+                        100 * s.confidence().part(p.id())),
                         x + (int) (1.4 * size), y + size);
                 n++;
             }
