@@ -57,8 +57,9 @@ class HeadlessImageJTest {
         assertEquals("20", lines.get(0));
         assertEquals("2", lines.get(1));
         // the Log's summary, and nothing else: no error, no warning, no trace
-        assertEquals("Rigid Parts (linear) on chain3-dense.tif: 3 parts, 2 joints, resolution 1.00 px",
-                printed.replace("\r", "").trim());
+        String summary = "Rigid Parts \\(linear\\) on chain3-dense\\.tif: 3 parts, 2 joints, resolution 1\\.00 px, "
+                + "explained 9\\d\\.\\d%";
+        assertTrue(printed.replace("\r", "").trim().matches(summary), printed);
     }
 
     @Test
