@@ -86,10 +86,19 @@ public final class HullPixels {
 
     /** The hull points, in raster order. */
     public PointSet points(int width) {
-        double[] x = new double[hullPixels], y = new double[hullPixels];
+        return pixels(hull, width);
+    }
+
+    /** The set pixels of a mask of rows {@code width} long, as points in raster order. */
+    public static PointSet pixels(boolean[] mask, int width) {
+        int n = 0;
+        for (boolean m : mask) {
+            n += m ? 1 : 0;
+        }
+        double[] x = new double[n], y = new double[n];
         int k = 0;
-        for (int i = 0; i < hull.length; i++) {
-            if (hull[i]) {
+        for (int i = 0; i < mask.length; i++) {
+            if (mask[i]) {
                 x[k] = i % width;
                 y[k] = i / width;
                 k++;

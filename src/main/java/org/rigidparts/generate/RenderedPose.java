@@ -1,6 +1,6 @@
 package org.rigidparts.generate;
 
-import org.rigidparts.core.IntList;
+import org.rigidparts.core.HullPixels;
 import org.rigidparts.core.PointSet;
 
 /** One pose drawn as hull points, with the true part of every point and the true joints. */
@@ -71,21 +71,6 @@ public final class RenderedPose {
 
     /** The pixels its image shows: the whole silhouette of a filled pose, else its points. */
     public PointSet drawn() {
-        if (image == null) {
-            return points();
-        }
-        IntList x = new IntList(), y = new IntList();
-        for (int i = 0; i < image.length; i++) {
-            if (image[i]) {
-                x.add(i % width);
-                y.add(i / width);
-            }
-        }
-        double[] dx = new double[x.size()], dy = new double[y.size()];
-        for (int i = 0; i < dx.length; i++) {
-            dx[i] = x.get(i);
-            dy[i] = y.get(i);
-        }
-        return new PointSet(dx, dy);
+        return image == null ? points() : HullPixels.pixels(image, width);
     }
 }

@@ -30,18 +30,35 @@ public final class FigureScale {
 
     /** {minX, minY, maxX, maxY} of the points of both poses; zeros when there are none. */
     public static double[] bounds(Segmentation s) {
-        double minX = Double.POSITIVE_INFINITY, minY = Double.POSITIVE_INFINITY;
-        double maxX = Double.NEGATIVE_INFINITY, maxY = Double.NEGATIVE_INFINITY;
-        for (int pose = 1; pose <= 2; pose++) {
-            PointSet p = s.points(pose);
-            for (int i = 0; i < p.size(); i++) {
-                minX = Math.min(minX, p.x(i));
-                maxX = Math.max(maxX, p.x(i));
-                minY = Math.min(minY, p.y(i));
-                maxY = Math.max(maxY, p.y(i));
+        double[] box = empty();
+        extend(box, s, 1, -1);
+        extend(box, s, 2, -1);
+        return box[0] > box[2] ? new double[4] : box;
+    }
+
+    /** {minX, minY, maxX, maxY} of part {@code id}'s points in one pose; null when it has none there. */
+    public static double[] bounds(Segmentation s, int pose, int id) {
+        double[] box = empty();
+        extend(box, s, pose, id);
+        return box[0] > box[2] ? null : box;
+    }
+
+    private static double[] empty() {
+        return new double[] {Double.POSITIVE_INFINITY, Double.POSITIVE_INFINITY, Double.NEGATIVE_INFINITY,
+            Double.NEGATIVE_INFINITY};
+    }
+
+    /** Grows {@code box} over the points of one pose with label {@code id}, or all of them for -1. */
+    private static void extend(double[] box, Segmentation s, int pose, int id) {
+        PointSet p = s.points(pose);
+        for (int i = 0; i < p.size(); i++) {
+            if (id < 0 || s.label(pose, i) == id) {
+                box[0] = Math.min(box[0], p.x(i));
+                box[1] = Math.min(box[1], p.y(i));
+                box[2] = Math.max(box[2], p.x(i));
+                box[3] = Math.max(box[3], p.y(i));
             }
         }
-        return minX > maxX ? new double[4] : new double[] {minX, minY, maxX, maxY};
     }
 
     /** How many times the sizes of a 1:1 view of a small object. */

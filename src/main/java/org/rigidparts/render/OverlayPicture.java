@@ -107,18 +107,8 @@ public final class OverlayPicture {
     /** A dashed box around a part whose motion explains too few of its points. */
     private static void doubtful(Graphics2D g, Segmentation s, int pose, int id, double ox, double oy, int k,
             double unit, Color colour) {
-        PointSet p = s.points(pose);
-        double minX = Double.POSITIVE_INFINITY, minY = Double.POSITIVE_INFINITY;
-        double maxX = Double.NEGATIVE_INFINITY, maxY = Double.NEGATIVE_INFINITY;
-        for (int i = 0; i < p.size(); i++) {
-            if (s.label(pose, i) == id) {
-                minX = Math.min(minX, p.x(i));
-                maxX = Math.max(maxX, p.x(i));
-                minY = Math.min(minY, p.y(i));
-                maxY = Math.max(maxY, p.y(i));
-            }
-        }
-        if (minX > maxX) {
+        double[] b = FigureScale.bounds(s, pose, id);
+        if (b == null) {
             return;
         }
         double pad = 3 * unit;
@@ -126,8 +116,8 @@ public final class OverlayPicture {
         g.setStroke(new BasicStroke(w, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10, new float[] {4 * w, 4 * w},
                 0));
         g.setColor(colour);
-        g.draw(new Rectangle2D.Double(ox + minX * k - pad, oy + minY * k - pad, (maxX - minX + 1) * k + 2 * pad,
-                (maxY - minY + 1) * k + 2 * pad));
+        g.draw(new Rectangle2D.Double(ox + b[0] * k - pad, oy + b[1] * k - pad, (b[2] - b[0] + 1) * k + 2 * pad,
+                (b[3] - b[1] + 1) * k + 2 * pad));
     }
 
     /** Text centred on (x, y), with a thin white halo so that it reads over hull lines. */
