@@ -34,34 +34,96 @@ public final class HullPixels {
         this.hullPixels = hullPixels;
     }
 
-    /** The hull of the object pixels of a {@code width} x {@code height} grid, row by row. */
+    /**
+     * The hull of the object pixels of a {@code width} x {@code height} grid,
+     * row by row. The distance transforms run on the object's bounding box
+     * only, and not at all when no pixel lies deep enough for a core: a
+     * small object, or lines, on a large canvas cost one pass over it.
+     */
     public static HullPixels of(boolean[] object, int width, int height) {
-        int objects = 0;
-        for (boolean o : object) {
-            objects += o ? 1 : 0;
-        }
-        int[] depth = DistanceTransform.squared(object, false, width, height, true);
-        boolean[] core = new boolean[object.length];
-        boolean anyCore = false;
-        for (int i = 0; i < object.length; i++) {
-            core[i] = depth[i] >= CORE;
-            anyCore |= core[i];
+        int minX = width, minY = height, maxX = -1, maxY = -1, objects = 0;
+        for (int y = 0, i = 0; y < height; y++) {
+            for (int x = 0; x < width; x++, i++) {
+                if (object[i]) {
+                    objects++;
+                    minX = Math.min(minX, x);
+                    maxX = Math.max(maxX, x);
+                    minY = Math.min(minY, y);
+                    maxY = Math.max(maxY, y);
+                }
+            }
         }
         boolean[] hull = object.clone();
+        if (objects == 0) {
+            return new HullPixels(hull, 0, 0, 0);
+        }
+        // everything outside the box is background, as the border is to the distance transform
+        int w = maxX - minX + 1, h = maxY - minY + 1;
+        boolean[] box = new boolean[w * h];
+        for (int y = 0; y < h; y++) {
+            System.arraycopy(object, (minY + y) * width + minX, box, y * w, w);
+        }
+        if (!deeperThanLines(box, w, h)) {
+            return new HullPixels(hull, objects, 0, objects);
+        }
+        int[] depth = DistanceTransform.squared(box, false, w, h, true);
+        boolean[] core = new boolean[box.length];
+        for (int i = 0; i < box.length; i++) {
+            core[i] = depth[i] >= CORE;
+        }
+        int[] reach = DistanceTransform.squared(core, true, w, h, false);
         int filled = 0, kept = objects;
-        if (anyCore) {
-            int[] reach = DistanceTransform.squared(core, true, width, height, false);
-            for (int i = 0; i < object.length; i++) {
-                if (object[i] && reach[i] <= REACH) {
-                    filled++;
-                    if (depth[i] > 1) {
-                        hull[i] = false;
-                        kept--;
-                    }
+        for (int i = 0; i < box.length; i++) {
+            if (box[i] && reach[i] <= REACH) {
+                filled++;
+                if (depth[i] > 1) {
+                    hull[(minY + i / w) * width + minX + i % w] = false;
+                    kept--;
                 }
             }
         }
         return new HullPixels(hull, objects, filled, kept);
+    }
+
+    /**
+     * Whether some pixel lies at least 5 steps deep by the chessboard
+     * distance (two raster passes, capped): a core pixel, sqrt(CORE) =
+     * 5.7 px deep, is at least 5.7 / sqrt(2) steps deep, so without one
+     * there is no core.
+     */
+    private static boolean deeperThanLines(boolean[] box, int w, int h) {
+        final int cap = 5;
+        byte[] d = new byte[box.length];
+        for (int y = 0, i = 0; y < h; y++) {
+            for (int x = 0; x < w; x++, i++) {
+                if (!box[i]) {
+                    continue;
+                }
+                int m = cap;
+                m = Math.min(m, y > 0 && x > 0 ? d[i - w - 1] : 0);
+                m = Math.min(m, y > 0 ? d[i - w] : 0);
+                m = Math.min(m, y > 0 && x < w - 1 ? d[i - w + 1] : 0);
+                m = Math.min(m, x > 0 ? d[i - 1] : 0);
+                d[i] = (byte) Math.min(cap, m + 1);
+            }
+        }
+        for (int y = h - 1, i = box.length - 1; y >= 0; y--) {
+            for (int x = w - 1; x >= 0; x--, i--) {
+                if (!box[i]) {
+                    continue;
+                }
+                int m = d[i] - 1;
+                m = Math.min(m, y < h - 1 && x < w - 1 ? d[i + w + 1] : 0);
+                m = Math.min(m, y < h - 1 ? d[i + w] : 0);
+                m = Math.min(m, y < h - 1 && x > 0 ? d[i + w - 1] : 0);
+                m = Math.min(m, x < w - 1 ? d[i + 1] : 0);
+                d[i] = (byte) (m + 1);
+                if (d[i] >= cap) {
+                    return true;
+                }
+            }
+        }
+        return false;
     }
 
     /** Whether pixel {@code i} (row by row) is a hull point. */

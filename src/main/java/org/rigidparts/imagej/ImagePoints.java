@@ -102,12 +102,24 @@ public final class ImagePoints {
             }
             cut = 0.5 * (range[0] + range[1]);
         }
-        int w = ip.getWidth(), h = ip.getHeight();
-        boolean[] dark = new boolean[w * h];
-        for (int y = 0; y < h; y++) {
-            for (int x = 0; x < w; x++) {
-                double v = value(ip, type, x, y);
-                dark[y * w + x] = inverted ? v >= cut : v < cut;
+        int n = ip.getPixelCount();
+        boolean[] dark = new boolean[n];
+        Object pixels = ip.getPixels();
+        if (pixels instanceof byte[]) {
+            byte[] b = (byte[]) pixels;
+            for (int i = 0; i < n; i++) {
+                dark[i] = inverted ? (b[i] & 0xff) >= cut : (b[i] & 0xff) < cut;
+            }
+        } else if (pixels instanceof short[]) {
+            short[] v = (short[]) pixels;
+            for (int i = 0; i < n; i++) {
+                dark[i] = inverted ? (v[i] & 0xffff) >= cut : (v[i] & 0xffff) < cut;
+            }
+        } else {
+            int[] rgb = (int[]) pixels;
+            for (int i = 0; i < n; i++) {
+                double v = luminance(rgb[i]);
+                dark[i] = inverted ? v >= cut : v < cut;
             }
         }
         return dark;
@@ -117,24 +129,20 @@ public final class ImagePoints {
     private static boolean mostlyDarkBorder(boolean[][] dark, int w, int h) {
         long darkCount = 0, all = 0;
         for (boolean[] d : dark) {
-            for (int i = 0; i < d.length; i++) {
-                int x = i % w, y = i / w;
-                if (x == 0 || y == 0 || x == w - 1 || y == h - 1) {
+            for (int y = 0; y < h; y++) {
+                int step = y == 0 || y == h - 1 ? 1 : Math.max(1, w - 1);
+                for (int x = 0; x < w; x += step) {
                     all++;
-                    darkCount += d[i] ? 1 : 0;
+                    darkCount += d[y * w + x] ? 1 : 0;
                 }
             }
         }
         return 2 * darkCount > all;
     }
 
-    private static double value(ImageProcessor ip, int type, int x, int y) {
-        if (type == ImagePlus.COLOR_RGB) {
-            int c = ip.get(x, y);
-            int r = (c >> 16) & 0xff, g = (c >> 8) & 0xff, b = c & 0xff;
-            return 0.299 * r + 0.587 * g + 0.114 * b;
-        }
-        return ip.get(x, y);
+    private static double luminance(int c) {
+        int r = (c >> 16) & 0xff, g = (c >> 8) & 0xff, b = c & 0xff;
+        return 0.299 * r + 0.587 * g + 0.114 * b;
     }
 
     private static double[] range16(ImageStack stack) {
