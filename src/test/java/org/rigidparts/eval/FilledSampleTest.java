@@ -4,16 +4,9 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
 import org.junit.jupiter.api.Test;
-import org.rigidparts.Method;
-import org.rigidparts.core.SegmentationOptions;
-import org.rigidparts.generate.CaseGenerator;
 import org.rigidparts.generate.CaseSpec;
 import org.rigidparts.generate.Splits;
-import org.rigidparts.imagej.CaseFiles;
 
 /**
  * Eight filled silhouettes of the test split (every fifteenth of its 120
@@ -28,25 +21,11 @@ class FilledSampleTest {
 
     @Test
     void theDefaultFeatureMethodOnEightFilledPairsOfTheTestSplit() throws Exception {
-        List<CaseSpec> filled = Splits.filledCases(Splits.Split.TEST, Splits.DEFAULT_PAIRS);
-        ExecutorService pool = Executors.newFixedThreadPool(Math.max(1, Runtime.getRuntime().availableProcessors()));
-        List<Score> scores = new ArrayList<>();
-        try {
-            List<Future<Score>> pending = new ArrayList<>();
-            for (int k = 0; k < filled.size(); k += 15) {
-                CaseSpec spec = filled.get(k);
-                pending.add(pool.submit(() -> {
-                    CaseFiles c = CaseFiles.of(CaseGenerator.generate(spec));
-                    return Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), Method.FEATURE,
-                            SegmentationOptions.defaults());
-                }));
-            }
-            for (Future<Score> f : pending) {
-                scores.add(f.get());
-            }
-        } finally {
-            pool.shutdown();
+        List<CaseSpec> filled = Splits.filledCases(Splits.Split.TEST, Splits.DEFAULT_PAIRS), sample = new ArrayList<>();
+        for (int k = 0; k < filled.size(); k += 15) {
+            sample.add(filled.get(k));
         }
+        List<Score> scores = SplitSampleTest.featureScores(sample);
         String table = Benchmark.table("feature", scores);
         assertTrue(scores.size() == 8, table);
         assertTrue(Benchmark.right(scores) >= RIGHT_FLOOR, table);

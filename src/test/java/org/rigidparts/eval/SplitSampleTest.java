@@ -11,6 +11,7 @@ import org.junit.jupiter.api.Test;
 import org.rigidparts.Method;
 import org.rigidparts.core.SegmentationOptions;
 import org.rigidparts.generate.CaseGenerator;
+import org.rigidparts.generate.CaseSpec;
 import org.rigidparts.generate.Splits;
 import org.rigidparts.imagej.CaseFiles;
 
@@ -36,14 +37,25 @@ class SplitSampleTest {
 
     @Test
     void theDefaultFeatureMethodOnThirtyPairsOfTheTestSplit() throws Exception {
+        List<CaseSpec> specs = new ArrayList<>();
+        for (int i : sample()) {
+            specs.add(Splits.spec(Splits.Split.TEST, i));
+        }
+        List<Score> scores = featureScores(specs);
+        String table = Benchmark.table("feature", scores);
+        assertTrue(Benchmark.right(scores) >= RIGHT_FLOOR, table);
+        assertTrue(Benchmark.mean(scores, false) >= ACCURACY_FLOOR, table);
+    }
+
+    /** The default feature method's scores on generated pairs, as evaluate sees them from their files. */
+    static List<Score> featureScores(List<CaseSpec> specs) throws Exception {
         ExecutorService pool = Executors.newFixedThreadPool(Math.max(1, Runtime.getRuntime().availableProcessors()));
         List<Score> scores = new ArrayList<>();
         try {
             List<Future<Score>> pending = new ArrayList<>();
-            for (int i : sample()) {
+            for (CaseSpec spec : specs) {
                 pending.add(pool.submit(() -> {
-                    // as evaluate sees the pair from its files
-                    CaseFiles c = CaseFiles.of(CaseGenerator.generate(Splits.spec(Splits.Split.TEST, i)));
+                    CaseFiles c = CaseFiles.of(CaseGenerator.generate(spec));
                     return Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), Method.FEATURE,
                             SegmentationOptions.defaults());
                 }));
@@ -54,8 +66,6 @@ class SplitSampleTest {
         } finally {
             pool.shutdown();
         }
-        String table = Benchmark.table("feature", scores);
-        assertTrue(Benchmark.right(scores) >= RIGHT_FLOOR, table);
-        assertTrue(Benchmark.mean(scores, false) >= ACCURACY_FLOOR, table);
+        return scores;
     }
 }

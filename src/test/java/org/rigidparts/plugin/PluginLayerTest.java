@@ -2,6 +2,7 @@ package org.rigidparts.plugin;
 
 import static org.junit.jupiter.api.Assertions.assertArrayEquals;
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -86,6 +87,7 @@ class PluginLayerTest {
         int selections = 0, numbers = 0, circles = 0;
         for (Roi roi : overlay.toArray()) {
             assertTrue(roi.getPosition() == 1 || roi.getPosition() == 2);
+            assertFalse(roi instanceof ij.gui.ImageRoi, "a picture, not a selection: " + roi.getName());
             if (roi instanceof ShapeRoi) {
                 selections++;
                 String part = roi.getName().replaceAll(", slice \\d", "");
