@@ -12,10 +12,11 @@ package org.rigidparts.core;
  * sets with no joint between them.
  */
 public final class Confidence {
-    /** Multiple of the hulls' roughness within which a point counts as explained. */
-    static final double ROUGHNESS_FACTOR = 4.0;
-    /** Widest gap a hull curve bridges, in point spacings. */
-    static final double CURVE_REACH = 3.0;
+    /**
+     * Multiple of the hulls' roughness within which a point counts as
+     * explained; the feature method's residual threshold is the same.
+     */
+    public static final double ROUGHNESS_FACTOR = 4.0;
 
     private final double[] shareByPart;
     private final double explained;
@@ -32,7 +33,7 @@ public final class Confidence {
         for (Part p : s.parts()) {
             maxId = Math.max(maxId, p.id());
         }
-        double reach = CURVE_REACH * Math.max(1, s.resolution());
+        double reach = CurveDistance.REACH_SPACINGS * Math.max(1, s.resolution());
         CurveDistance c1 = new CurveDistance(s.points(1), reach), c2 = new CurveDistance(s.points(2), reach);
         double tau = Math.max(1.0, ROUGHNESS_FACTOR * Math.max(c1.roughness(), c2.roughness()));
         RigidTransform[][] motion = new RigidTransform[3][maxId + 1];

@@ -10,6 +10,11 @@ package org.rigidparts.core;
  * turn of a part stays visible.
  */
 public final class CurveDistance {
+    /**
+     * Widest gap a hull curve bridges, in point spacings, as every method
+     * builds its curves: a tracing's missed point or two stays one curve.
+     */
+    public static final double REACH_SPACINGS = 3.0;
     private final PointSet points;
     private final GridIndex index;
     /** The two curve neighbours of each point, -1 where there is none. */

@@ -2,11 +2,12 @@ package org.rigidparts.feature;
 
 import java.util.ArrayList;
 import java.util.List;
-import org.rigidparts.core.IntList;
+import org.rigidparts.core.Confidence;
 import org.rigidparts.core.CurveDistance;
 import org.rigidparts.core.Deadline;
 import org.rigidparts.core.GridIndex;
 import org.rigidparts.core.Icp;
+import org.rigidparts.core.IntList;
 import org.rigidparts.core.Joint;
 import org.rigidparts.core.Part;
 import org.rigidparts.core.PointSet;
@@ -362,7 +363,7 @@ public final class FeaturePipeline {
     private static GlobalRefinement refinement(PointSet o1, PointSet o2, SegmentationOptions options, double r) {
         int min1 = options.minPartPoints(o1.size()), min2 = options.minPartPoints(o2.size());
         // the curves tau is measured on are the refinement's own: made once
-        CurveDistance c1 = new CurveDistance(o1, CURVE_REACH * r), c2 = new CurveDistance(o2, CURVE_REACH * r);
+        CurveDistance c1 = new CurveDistance(o1, CurveDistance.REACH_SPACINGS * r), c2 = new CurveDistance(o2, CurveDistance.REACH_SPACINGS * r);
         return new GlobalRefinement(c1, c2, residualThreshold(c1, c2), options.growRadius(r), SMOOTHING,
                 MERGE_SHARE * Math.min(min1, min2), min1, min2, LINK_SHARE * PreparedPair.gyration(o1));
     }
@@ -651,7 +652,7 @@ public final class FeaturePipeline {
      */
     private static Refined addMissedParts(PointSet o1, PointSet o2, Descriptors d1, Descriptors d2, Refined found,
             SegmentationOptions options, double r, double scale, double tau, StageTimer timer) {
-        double reach = CURVE_REACH * r, grow = options.growRadius(r);
+        double reach = CurveDistance.REACH_SPACINGS * r, grow = options.growRadius(r);
         MissedParts missed = new MissedParts(o1, o2, d1.normals, d2.normals, tau, grow,
                 2 * options.featureRadius(r, scale), Math.max(r, 3.0), reach, options.minPartPoints(o1.size()));
         Refined best = found;
@@ -724,7 +725,7 @@ public final class FeaturePipeline {
      */
     private static LimbSplits limbSplits(PointSet o1, PointSet o2, SegmentationOptions options, double r,
             double tau) {
-        return new LimbSplits(o1, o2, tau, CURVE_REACH * r, options.minPartPoints(o1.size()),
+        return new LimbSplits(o1, o2, tau, CurveDistance.REACH_SPACINGS * r, options.minPartPoints(o1.size()),
                 options.minPartPoints(o2.size()));
     }
 
@@ -778,7 +779,7 @@ public final class FeaturePipeline {
     private static Refined splitPieces(PointSet o1, PointSet o2, Refined found, SegmentationOptions options,
             double r, double tau, StageTimer timer) {
         double adjacency = 2 * options.growRadius(r);
-        PieceSplits splits = new PieceSplits(o1, o2, tau, CURVE_REACH * r, adjacency, options.minPartPoints(o1.size()),
+        PieceSplits splits = new PieceSplits(o1, o2, tau, CurveDistance.REACH_SPACINGS * r, adjacency, options.minPartPoints(o1.size()),
                 new Icp(options.icpIterations(), options.matchTrim()));
         return inRounds(found, PIECE_ROUNDS, PIECE_PROPOSALS, timer,
                 best -> splits.propose(best.result.labels1, best.result.labels2, best.result.motions),
@@ -907,15 +908,11 @@ public final class FeaturePipeline {
      */
     static double residualThreshold(CurveDistance c1, CurveDistance c2) {
         double rough = Math.max(c1.roughness(), c2.roughness());
-        return Math.max(1.0, RESIDUAL_FACTOR * rough);
+        return Math.max(1.0, Confidence.ROUGHNESS_FACTOR * rough);
     }
 
     /** Pieces of a part farther apart than this share of the object's radius of gyration are split. */
     static final double LINK_SHARE = 0.5;
-    /** Largest gap a curve segment bridges, in point spacings. */
-    static final double CURVE_REACH = 3.0;
-    /** Multiple of the hulls' roughness at which a point counts as unexplained. */
-    static final double RESIDUAL_FACTOR = 4.0;
     /** Weight of the smoothing term against one point's cost. */
     static final double SMOOTHING = 0.5;
     /**

@@ -28,8 +28,6 @@ public final class EnergySegmentation {
         MotionProposer make(PointSet object1, PointSet object2, double resolution, double scale, StageTimer timer);
     }
 
-    /** Largest gap a curve segment bridges, in point spacings: a traced hull's gaps are 2-6 points. */
-    static final double CURVE_REACH = 3.0;
     /** Hull neighbours of a point in the Potts term, at most, within {@link #NEIGHBOUR_REACH} spacings. */
     static final int NEIGHBOURS = 8;
     static final double NEIGHBOUR_REACH = 2.5;
@@ -69,7 +67,7 @@ public final class EnergySegmentation {
         double r = prep.resolution(), scale = prep.scale();
         PointSet o1 = prep.object(1), o2 = prep.object(2);
         int n1 = o1.size();
-        CurveDistance c1 = new CurveDistance(o1, CURVE_REACH * r), c2 = new CurveDistance(o2, CURVE_REACH * r);
+        CurveDistance c1 = new CurveDistance(o1, CurveDistance.REACH_SPACINGS * r), c2 = new CurveDistance(o2, CurveDistance.REACH_SPACINGS * r);
         double sigma = Math.max(SIGMA_FLOOR, SIGMA_PER_ROUGHNESS * Math.max(c1.roughness(), c2.roughness()));
         MotionEnergy data = new MotionEnergy(c1, c2, sigma);
         NeighbourGraph graph = NeighbourGraph.of(o1, o2, NEIGHBOURS, NEIGHBOUR_REACH * r, POTTS);
