@@ -103,6 +103,8 @@ public final class Segmentation {
         this.unlinkedSets = s.unlinkedSets;
         this.stoppedAtTimeLimit = stoppedAtTimeLimit;
         this.input = input;
+        // the same points, labels, parts and joints: what was measured of them still holds
+        this.confidence = s.confidence;
     }
 
     /** This result, marked as what the search had when its time limit was reached. */
