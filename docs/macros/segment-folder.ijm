@@ -11,7 +11,7 @@ stacks = 0; failed = 0;
 for (i = 0; i < list.length; i++) {
     if (!endsWith(list[i], ".tif")) continue;
     stacks++;
-    // opens the stack, segments it, writes <name>-labels.tif, -parts.csv, -joints.csv and -overlay.png
+    // opens the stack, segments it, writes <name>-labels.tif, -parts.csv, -joints.csv, -overlay.png and -overlay.svg
     result = call("org.rigidparts.plugin.RigidPartsMacro.segmentFile", input + "/" + list[i],
         "method=feature save_to=[" + output + "]");
     if (startsWith(result, "error: ")) failed++;

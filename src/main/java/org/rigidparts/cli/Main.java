@@ -17,7 +17,7 @@ public final class Main {
             "            [--method feature|linear|energy] [--out DIR] [--threads N] [--verbose] [--profile] [--debug]",
             "            [PARAMETERS] [FILE...]",
             "            With no FILE it runs on the bundled sample puppet pair. Per input it writes",
-            "            <stem>-labels.tif, <stem>-parts.csv, <stem>-joints.csv and <stem>-overlay.png",
+            "            <stem>-labels.tif, <stem>-parts.csv, <stem>-joints.csv, <stem>-overlay.png and .svg",
             "            into DIR (default: rigid-parts-out). Several files run in parallel, one per",
             "            thread (default: one thread per core; one file uses them for its own search);",
             "            the results do not depend on N. The",

@@ -208,7 +208,7 @@ public final class RigidPartsMacro {
      * With {@code save_to}, each result's files in that folder (made if
      * missing), named as the CLI's {@code segment} names them after the
      * image's title: {@code <title>-labels.tif}, {@code -parts.csv},
-     * {@code -joints.csv} and {@code -overlay.png}; with {@code method=both},
+     * {@code -joints.csv}, {@code -overlay.png} and {@code -overlay.svg}; with {@code method=both},
      * {@code <title>-feature-...} and {@code <title>-linear-...}. A headless
      * macro has no windows to save the tables from, so this is its way to
      * the results.

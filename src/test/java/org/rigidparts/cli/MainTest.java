@@ -18,6 +18,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.rigidparts.TestFiles;
+import org.rigidparts.imagej.ResultFiles;
 import org.rigidparts.imagej.StackFiles;
 import org.rigidparts.io.CsvTables;
 
@@ -45,7 +46,7 @@ class MainTest {
         File dir = tmp.toFile();
         assertEquals(0, run("segment", "--out", dir.getPath()));
         String stem = SegmentCommand.SAMPLE_NAME;
-        for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png"}) {
+        for (String suffix : ResultFiles.SUFFIXES) {
             assertTrue(new File(dir, stem + suffix).isFile(), "missing " + stem + suffix);
         }
         // the sample is a committed case: its ten parts and nine joints, as its truth has them
@@ -99,7 +100,7 @@ class MainTest {
         assertTrue(printed[0].startsWith(files[0] + ": 2 parts, 1 joints"), printed[0]);
         assertTrue(printed[1].startsWith(files[3] + ": 3 parts, 2 joints"), printed[1]);
         for (String stem : new String[] {"a", "d"}) {
-            for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png"}) {
+            for (String suffix : ResultFiles.SUFFIXES) {
                 assertTrue(new File(outDir, stem + suffix).isFile(), "missing " + stem + suffix);
             }
         }
@@ -294,8 +295,8 @@ class MainTest {
         File dir = tmp.toFile();
         assertEquals(0, run("segment", "--method", "feature", "--debug", "--verbose", "--out", dir.getPath()));
         String stem = SegmentCommand.SAMPLE_NAME;
-        for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png", "-matches.png",
-            "-aligned.png"}) {
+        for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png", "-overlay.svg",
+            "-matches.png", "-aligned.png"}) {
             assertTrue(new File(dir, stem + suffix).isFile(), "missing " + stem + suffix);
         }
         for (String stage : new String[] {"Normals", "FPFH", "Matching", "RANSAC", "Part detection"}) {

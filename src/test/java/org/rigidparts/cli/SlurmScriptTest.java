@@ -10,7 +10,6 @@ import java.io.IOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.Arrays;
 import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
@@ -64,7 +63,7 @@ class SlurmScriptTest {
         assertTrue(new File(out, stems[2] + "-parts.csv").isFile());
         assertEquals(0, task(list, out, 1, 2), new String(Files.readAllBytes(tmp.resolve("task1.log"))));
         for (String stem : stems) {
-            for (String kind : Arrays.asList("-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png")) {
+            for (String kind : org.rigidparts.imagej.ResultFiles.SUFFIXES) {
                 assertTrue(new File(out, stem + kind).isFile(), stem + kind);
             }
         }

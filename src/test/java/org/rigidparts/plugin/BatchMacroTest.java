@@ -93,7 +93,7 @@ class BatchMacroTest {
         Path cli = Files.createDirectories(tmp.resolve("cli"));
         assertEquals(0, org.rigidparts.cli.Main.run(new String[] {"segment", "--out", cli.toString(),
             in.resolve(cases[0] + ".tif").toString()}, new PrintStream(new ByteArrayOutputStream()), System.err));
-        for (String suffix : new String[] {"-parts.csv", "-joints.csv", "-overlay.png"}) {
+        for (String suffix : new String[] {"-parts.csv", "-joints.csv", "-overlay.png", "-overlay.svg"}) {
             assertArrayEquals(Files.readAllBytes(cli.resolve(cases[0] + suffix)),
                     Files.readAllBytes(out.resolve(cases[0] + suffix)), cases[0] + suffix);
         }

@@ -22,6 +22,7 @@ import org.rigidparts.TestFiles;
 import org.rigidparts.core.InputException;
 import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.Segmentation;
+import org.rigidparts.imagej.ResultFiles;
 import org.rigidparts.imagej.StackFiles;
 
 /** The plugin's GUI-free layer: options, overlays and tables, on a committed case. */
@@ -194,7 +195,7 @@ class PluginLayerTest {
         PluginOptions o = PluginOptions.parse("method=both save_to=[" + dir + "]");
         RigidPartsMacro.save(imp, RigidPartsMacro.analyse(imp, o, ProgressListener.NONE), o);
         for (String method : new String[] {"feature", "linear"}) {
-            for (String suffix : new String[] {"-labels.tif", "-parts.csv", "-joints.csv", "-overlay.png"}) {
+            for (String suffix : ResultFiles.SUFFIXES) {
                 assertTrue(new File(dir, "chain3-dense-" + method + suffix).isFile(), method + suffix);
             }
         }
