@@ -55,6 +55,33 @@ class RegionGrowingTest {
         assertArrayEquals(all, NoiseFilter.keep(p, 2.5, 0));
     }
 
+    /**
+     * A hole's rim inside a filled outline is part of the object however
+     * small; a cluster of the same size outside it is noise.
+     */
+    @Test
+    void noiseFilterKeepsWhatTheObjectEncloses() {
+        java.util.List<double[]> pts = new java.util.ArrayList<>();
+        circle(pts, 100, 100, 60, 377);  // the outline, about 1 px apart
+        circle(pts, 110, 95, 5, 31);     // a hole's rim, 8 % of the outline
+        circle(pts, 250, 100, 5, 31);    // the same ring outside: noise
+        double[] x = new double[pts.size()], y = new double[pts.size()];
+        for (int i = 0; i < x.length; i++) {
+            x[i] = pts.get(i)[0];
+            y[i] = pts.get(i)[1];
+        }
+        int[] kept = NoiseFilter.keep(new PointSet(x, y), 2.5, 0.2);
+        assertEquals(377 + 31, kept.length);
+        assertEquals(377 + 30, kept[kept.length - 1]);
+    }
+
+    private static void circle(java.util.List<double[]> pts, double cx, double cy, double r, int n) {
+        for (int k = 0; k < n; k++) {
+            double a = 2 * Math.PI * k / n;
+            pts.add(new double[] {cx + r * Math.cos(a), cy + r * Math.sin(a)});
+        }
+    }
+
     @Test
     void resolutionIsTheMedianNearestNeighbourDistance() {
         assertEquals(2.0, Resolution.medianNearestNeighbourDistance(threeClusters()), 1e-12);

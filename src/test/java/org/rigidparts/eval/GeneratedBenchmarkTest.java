@@ -34,13 +34,14 @@ class GeneratedBenchmarkTest {
     static final Map<Tier, Double> ACCURACY_FLOOR = new EnumMap<>(Tier.class);
 
     static {
-        // measured (docs/benchmarks.md): easy 26/30, 0.9632; medium 27/30, 0.9687; hard 28/30, 0.9770
-        // (the last relabelling at the judged charge raised hard's mean and took 0.0007 off medium's)
-        RIGHT_FLOOR.put(Tier.EASY, 26);
-        RIGHT_FLOOR.put(Tier.MEDIUM, 27);
-        RIGHT_FLOOR.put(Tier.HARD, 28);
-        ACCURACY_FLOOR.put(Tier.EASY, 0.962);
-        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.968);
+        // measured (docs/benchmarks.md): easy 25/30, 0.9656; medium 26/30, 0.9726; hard 26/30, 0.9761.
+        // Keeping what the object encloses (NoiseFilter) took 4 right pairs off these 81, whose counts
+        // chose the cascade's constants; it left tune's 312 hull pairs at 133 and won 5 of its 120 filled
+        RIGHT_FLOOR.put(Tier.EASY, 25);
+        RIGHT_FLOOR.put(Tier.MEDIUM, 26);
+        RIGHT_FLOOR.put(Tier.HARD, 26);
+        ACCURACY_FLOOR.put(Tier.EASY, 0.965);
+        ACCURACY_FLOOR.put(Tier.MEDIUM, 0.972);
         ACCURACY_FLOOR.put(Tier.HARD, 0.976);
     }
 
@@ -80,9 +81,9 @@ class GeneratedBenchmarkTest {
         double median = errors.get(errors.size() / 2);
         // measured: 0.80 spacings before the reseeding, 0.61 before the fusion, 0.37 after it (fused
         // segmentations, and parts a discovery left unlinked, get a joint by contact), 0.29 since the
-        // search by contact place, 0.3004 since the second search at a lower hidden charge (it wins
-        // three pairs and moves some joints by hundredths of a spacing); the target is 1.5
-        assertTrue(median <= 0.305, "median joint error " + median + " spacings");
+        // search by contact place, 0.3004 since the second search at a lower hidden charge, 0.327 since
+        // enclosed pieces of hull are kept (23 of the 90 segmentations changed); the target is 1.5
+        assertTrue(median <= 0.33, "median joint error " + median + " spacings");
     }
 
     @Test

@@ -31,9 +31,10 @@ class SplitSampleTest {
         return idx;
     }
 
-    /** Measured with evaluate on the files of the test split: 17 of the 30 right, mean accuracy 0.7797. */
+    /** Measured with evaluate on the files of the test split: 17 of the 30 right, mean accuracy 0.7823
+     * (0.7797 before enclosed pieces of hull were kept, NoiseFilter). */
     static final int RIGHT_FLOOR = 17;
-    static final double ACCURACY_FLOOR = 0.779;
+    static final double ACCURACY_FLOOR = 0.782;
 
     @Test
     void theDefaultFeatureMethodOnThirtyPairsOfTheTestSplit() throws Exception {
