@@ -5,6 +5,7 @@ import java.util.HashSet;
 import java.util.Locale;
 import java.util.Set;
 import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.core.SegmentationOptionsBuilder;
 
 /** The parameter flags shared by segment and evaluate; each maps to one field of {@link SegmentationOptions}. */
 final class OptionFlags {
@@ -70,7 +71,7 @@ final class OptionFlags {
     }
 
     static SegmentationOptions parse(Args a) {
-        SegmentationOptions.Builder b = SegmentationOptions.builder();
+        SegmentationOptionsBuilder b = SegmentationOptions.builder();
         try {
             if (a.options.containsKey("thesis") && bool(a, "thesis")) {
                 b = b.build().thesisFeatureChoices();

@@ -47,7 +47,7 @@ public final class SegmentationOptions {
     private final int threads;
     private final double timeLimitSeconds;
 
-    private SegmentationOptions(Builder b) {
+    SegmentationOptions(SegmentationOptionsBuilder b) {
         this.noiseKeepFraction = b.noiseKeepFraction;
         this.growRadius = b.growRadius;
         this.minPoints = b.minPoints;
@@ -88,12 +88,12 @@ public final class SegmentationOptions {
         return builder().build();
     }
 
-    public static Builder builder() {
-        return new Builder();
+    public static SegmentationOptionsBuilder builder() {
+        return new SegmentationOptionsBuilder();
     }
 
-    public Builder toBuilder() {
-        Builder b = new Builder();
+    public SegmentationOptionsBuilder toBuilder() {
+        SegmentationOptionsBuilder b = new SegmentationOptionsBuilder();
         b.noiseKeepFraction = noiseKeepFraction;
         b.growRadius = growRadius;
         b.minPoints = minPoints;
@@ -384,7 +384,7 @@ public final class SegmentationOptions {
      * overlapping cluster only, no erosion, greedy joint rotation about the
      * contact estimates. Thresholds stay derived from the data.
      */
-    public Builder thesisFeatureChoices() {
+    public SegmentationOptionsBuilder thesisFeatureChoices() {
         return toBuilder().largestOverlapOnly(true).erodeOverlaps(false).refine(false)
                 .patchHypotheses(false).jointSearch("greedy").workingPoints(0);
     }
@@ -425,300 +425,5 @@ public final class SegmentationOptions {
 
     private static boolean isAuto(double v) {
         return Double.isNaN(v);
-    }
-
-    /** Mutable builder; every setter validates its argument. */
-    public static final class Builder {
-        private double noiseKeepFraction = 0.05;
-        private double growRadius = AUTO;
-        private int minPoints = 10;
-        private double matchThreshold = AUTO;
-        private double matchNoiseFactor = 3.0;
-        private double matchTrim = 0.1;
-        private int icpIterations = 50;
-        private int maxTreeDepth = 10;
-        private int jointNeighbours = 4;
-        private double adjacencyRadius = AUTO;
-        private long seed = 1L;
-        private int normalNeighbours = Integer.MAX_VALUE;
-        private double normalRadius = AUTO;
-        private int featureNeighbours = Integer.MAX_VALUE;
-        private double featureRadius = AUTO;
-        private String histogramLayout = "joint";
-        private int histogramBins = 0;
-        private String histogramDistance = "chi2";
-        private boolean uniqueHistograms = false;
-        private boolean orientNormals = false;
-        private double ransacOverlap = AUTO;
-        private double ransacConfidence = 0.99;
-        private int ransacMaxIterations = 5000;
-        private double jointOverlap = AUTO;
-        private double minJointWeight = 0.3;
-        private String jointSearch = "overlap";
-        private double minPartFraction = 0.02;
-        private boolean largestOverlapOnly = false;
-        private boolean erodeOverlaps = true;
-        private boolean refine = true;
-        private boolean patchHypotheses = true;
-        private int workingPoints = DEFAULT_WORKING_POINTS;
-        private int threads = 1;
-        private double timeLimitSeconds = 0;
-
-        private Builder() {
-        }
-
-        /** @param v seconds, 0 for no limit */
-        public Builder timeLimitSeconds(double v) {
-            if (!(v >= 0) || Double.isInfinite(v)) {
-                throw new IllegalArgumentException("the time limit must be a number of seconds, 0 for none: " + v);
-            }
-            timeLimitSeconds = v;
-            return this;
-        }
-
-        public Builder largestOverlapOnly(boolean v) {
-            largestOverlapOnly = v;
-            return this;
-        }
-
-        public Builder erodeOverlaps(boolean v) {
-            erodeOverlaps = v;
-            return this;
-        }
-
-        public Builder refine(boolean v) {
-            refine = v;
-            return this;
-        }
-
-        public Builder patchHypotheses(boolean v) {
-            patchHypotheses = v;
-            return this;
-        }
-
-        public Builder threads(int v) {
-            threads = atLeastOne("threads", v);
-            return this;
-        }
-
-        /** @param v most working points per pose, 0 for all */
-        public Builder workingPoints(int v) {
-            if (v < 0 || (v > 0 && v < MIN_WORKING_POINTS)) {
-                throw new IllegalArgumentException("working points must be 0 (all) or at least "
-                        + MIN_WORKING_POINTS + ": " + v);
-            }
-            workingPoints = v;
-            return this;
-        }
-
-        public Builder normalNeighbours(int v) {
-            normalNeighbours = atLeastOne("normal neighbours", v);
-            return this;
-        }
-
-        public Builder normalRadius(double v) {
-            normalRadius = positiveOrAuto("normal radius", v);
-            return this;
-        }
-
-        public Builder featureNeighbours(int v) {
-            featureNeighbours = atLeastOne("feature neighbours", v);
-            return this;
-        }
-
-        public Builder featureRadius(double v) {
-            featureRadius = positiveOrAuto("feature radius", v);
-            return this;
-        }
-
-        public Builder histogramLayout(String v) {
-            String l = v.toLowerCase(Locale.ROOT);
-            if (!l.equals("joint") && !l.equals("separate")) {
-                throw new IllegalArgumentException("histogram layout must be joint or separate: " + v);
-            }
-            histogramLayout = l;
-            return this;
-        }
-
-        public Builder histogramBins(int v) {
-            if (v < 0 || v > 64) {
-                throw new IllegalArgumentException("histogram bins must be in [0, 64] (0 = auto): " + v);
-            }
-            histogramBins = v;
-            return this;
-        }
-
-        public Builder histogramDistance(String v) {
-            String d = v.toUpperCase(Locale.ROOT).replace("-", "").replace("_", "");
-            switch (d) {
-                case "L2":
-                case "EUCLIDEAN":
-                    histogramDistance = "L2";
-                    break;
-                case "CHI2":
-                case "CHISQUARE":
-                    histogramDistance = "chi2";
-                    break;
-                case "KL":
-                case "KULLBACKLEIBLER":
-                    histogramDistance = "KL";
-                    break;
-                default:
-                    throw new IllegalArgumentException("histogram distance must be L2, chi2 or KL: " + v);
-            }
-            return this;
-        }
-
-        public Builder uniqueHistograms(boolean v) {
-            uniqueHistograms = v;
-            return this;
-        }
-
-        public Builder orientNormals(boolean v) {
-            orientNormals = v;
-            return this;
-        }
-
-        public Builder ransacOverlap(double v) {
-            ransacOverlap = positiveOrAuto("RANSAC overlap", v);
-            return this;
-        }
-
-        public Builder ransacConfidence(double v) {
-            if (!(v > 0 && v < 1)) {
-                throw new IllegalArgumentException("RANSAC confidence must be in (0, 1): " + v);
-            }
-            ransacConfidence = v;
-            return this;
-        }
-
-        public Builder ransacMaxIterations(int v) {
-            ransacMaxIterations = atLeastOne("RANSAC iterations", v);
-            return this;
-        }
-
-        public Builder jointOverlap(double v) {
-            jointOverlap = positiveOrAuto("joint overlap", v);
-            return this;
-        }
-
-        public Builder minJointWeight(double v) {
-            if (!(v >= 0 && v < 1)) {
-                throw new IllegalArgumentException("min joint weight must be in [0, 1): " + v);
-            }
-            minJointWeight = v;
-            return this;
-        }
-
-        public Builder jointSearch(String v) {
-            String m = v.toLowerCase(Locale.ROOT);
-            if (!m.equals("overlap") && !m.equals("full") && !m.equals("greedy")) {
-                throw new IllegalArgumentException("joint search must be overlap, full or greedy: " + v);
-            }
-            jointSearch = m;
-            return this;
-        }
-
-        public Builder minPartFraction(double v) {
-            if (!(v > 0 && v < 0.5)) {
-                throw new IllegalArgumentException("min part fraction must be in (0, 0.5): " + v);
-            }
-            minPartFraction = v;
-            return this;
-        }
-
-        private static int atLeastOne(String name, int v) {
-            if (v < 1) {
-                throw new IllegalArgumentException(name + " must be at least 1: " + v);
-            }
-            return v;
-        }
-
-        public Builder noiseKeepFraction(double v) {
-            if (!(v >= 0 && v <= 1)) {
-                throw new IllegalArgumentException("noise keep fraction must be in [0, 1]: " + v);
-            }
-            noiseKeepFraction = v;
-            return this;
-        }
-
-        public Builder growRadius(double v) {
-            growRadius = positiveOrAuto("grow radius", v);
-            return this;
-        }
-
-        public Builder minPoints(int v) {
-            if (v < 3) {
-                throw new IllegalArgumentException("min points must be at least 3: " + v);
-            }
-            minPoints = v;
-            return this;
-        }
-
-        public Builder matchThreshold(double v) {
-            matchThreshold = positiveOrAuto("match threshold", v);
-            return this;
-        }
-
-        public Builder matchNoiseFactor(double v) {
-            if (!(v > 0)) {
-                throw new IllegalArgumentException("match noise factor must be positive: " + v);
-            }
-            matchNoiseFactor = v;
-            return this;
-        }
-
-        public Builder matchTrim(double v) {
-            if (!(v >= 0 && v < 0.5)) {
-                throw new IllegalArgumentException("match trim must be in [0, 0.5): " + v);
-            }
-            matchTrim = v;
-            return this;
-        }
-
-        public Builder icpIterations(int v) {
-            if (v < 1) {
-                throw new IllegalArgumentException("ICP iterations must be at least 1: " + v);
-            }
-            icpIterations = v;
-            return this;
-        }
-
-        public Builder maxTreeDepth(int v) {
-            if (v < 0 || v > 30) {
-                throw new IllegalArgumentException("max tree depth must be in [0, 30]: " + v);
-            }
-            maxTreeDepth = v;
-            return this;
-        }
-
-        public Builder jointNeighbours(int v) {
-            if (v < 1) {
-                throw new IllegalArgumentException("joint neighbours must be at least 1: " + v);
-            }
-            jointNeighbours = v;
-            return this;
-        }
-
-        public Builder adjacencyRadius(double v) {
-            adjacencyRadius = positiveOrAuto("adjacency radius", v);
-            return this;
-        }
-
-        public Builder seed(long v) {
-            seed = v;
-            return this;
-        }
-
-        public SegmentationOptions build() {
-            return new SegmentationOptions(this);
-        }
-
-        private static double positiveOrAuto(String name, double v) {
-            if (!Double.isNaN(v) && !(v > 0)) {
-                throw new IllegalArgumentException(name + " must be positive or auto: " + v);
-            }
-            return v;
-        }
     }
 }

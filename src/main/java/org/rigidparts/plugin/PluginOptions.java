@@ -5,6 +5,7 @@ import ij.gui.GenericDialog;
 import java.util.Locale;
 import org.rigidparts.core.InputException;
 import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.core.SegmentationOptionsBuilder;
 
 /**
  * The fields of the Segment dialog, each with a macro key (the first word of
@@ -127,7 +128,7 @@ public final class PluginOptions {
     public static PluginOptions parse(String macroOptions) {
         String o = macroOptions == null ? "" : macroOptions + " ";
         String method = choice(o, "method", METHODS);
-        SegmentationOptions.Builder b = SegmentationOptions.builder();
+        SegmentationOptionsBuilder b = SegmentationOptions.builder();
         try {
             b.histogramDistance(choice(o, "distance", DISTANCES));
             b.histogramLayout(choice(o, "layout", LAYOUTS));
