@@ -176,11 +176,13 @@ public final class Segmentation {
                 : sets == 1 ? ", 1 group of parts without a joint to the rest"
                         : ", " + sets + " groups of parts without a joint to the rest";
         return String.format(java.util.Locale.ROOT, ", explained %.1f%%%s%s%s", 100 * explained(), unlinked, stopped,
-                reliable() ? "" : ": unreliable, check the result");
+                reliable() ? "" : ": " + UNRELIABLE_NOTE);
     }
 
     /** How summaries, tables and files say that a search stopped at its time limit. */
     public static final String TIME_LIMIT_NOTE = "stopped at the time limit";
+    /** How summaries, overlays and figures say that a result is not {@link #reliable()}. */
+    public static final String UNRELIABLE_NOTE = "unreliable, check the result";
 
     /**
      * False when the explained share is below {@link #RELIABLE_SHARE}, or

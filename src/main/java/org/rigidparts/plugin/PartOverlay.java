@@ -62,8 +62,8 @@ public final class PartOverlay {
             }
             if (!s.reliable()) {
                 double[] box = FigureScale.bounds(s);
-                overlay.add(text("unreliable, check the result", box[0] + 0.5 * (box[2] - box[0]),
-                        Math.max(scale.fontSize(), box[1] - scale.fontSize()), font, new Color(0xCC0000),
+                overlay.add(text(Segmentation.UNRELIABLE_NOTE, box[0] + 0.5 * (box[2] - box[0]),
+                        Math.max(scale.fontSize(), box[1] - scale.fontSize()), font, new Color(PartColours.WARNING),
                         String.format("%s unreliable, slice %d", s.method(), pose), pose));
             }
             double ring = scale.ringRadius();

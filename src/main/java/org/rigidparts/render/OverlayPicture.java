@@ -29,7 +29,6 @@ public final class OverlayPicture {
     static final int TARGET_EXTENT = 500;
     static final int MAX_ENLARGEMENT = 4;
     private static final int SEPARATOR = 0xDDDDDD;
-    private static final int WARNING = 0xCC0000;
 
     private final Segmentation s;
     private final FigureScale scale;
@@ -123,7 +122,7 @@ public final class OverlayPicture {
             }
         }
         if (!s.reliable()) {
-            c.text("unreliable, check the result", width() / 2.0, fontSize, fontSize, true, WARNING, true);
+            c.text(Segmentation.UNRELIABLE_NOTE, width() / 2.0, fontSize, fontSize, true, PartColours.WARNING, true);
         }
         legend.draw(c, cropH * k);
     }

@@ -12,6 +12,9 @@ import org.rigidparts.core.Segmentation;
  * parts it shares a joint with, so that touching parts never look alike.
  */
 public final class PartColours {
+    /** The colour of the "unreliable" note on overlays and figures, apart from every part colour. */
+    public static final int WARNING = 0xCC0000;
+
     private final int[] rgb;
 
     private PartColours(int[] rgb) {
