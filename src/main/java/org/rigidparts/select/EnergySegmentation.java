@@ -3,8 +3,6 @@ package org.rigidparts.select;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
-import org.rigidparts.core.CurveDistance;
-import org.rigidparts.core.Joint;
 import org.rigidparts.core.Part;
 import org.rigidparts.core.PointSet;
 import org.rigidparts.core.PreparedPair;
@@ -63,39 +61,27 @@ public final class EnergySegmentation {
             ProgressListener progress, ProposerFactory proposers) {
         StageTimer timer = new StageTimer(progress, org.rigidparts.core.Deadline.in(options.timeLimitSeconds()));
         timer.begin("Removing noise", 0.0);
-        PreparedPair prep = PreparedPair.prepare(pose1, pose2, options).thinned(options.workingPoints());
-        double r = prep.resolution(), scale = prep.scale();
-        PointSet o1 = prep.object(1), o2 = prep.object(2);
+        EnergyModel model = new EnergyModel(pose1, pose2, options);
+        PreparedPair prep = model.prep;
+        PointSet o1 = model.pose1, o2 = model.pose2;
         int n1 = o1.size();
-        CurveDistance c1 = new CurveDistance(o1, CurveDistance.REACH_SPACINGS * r), c2 = new CurveDistance(o2, CurveDistance.REACH_SPACINGS * r);
-        double sigma = Math.max(SIGMA_FLOOR, SIGMA_PER_ROUGHNESS * Math.max(c1.roughness(), c2.roughness()));
-        MotionEnergy data = new MotionEnergy(c1, c2, sigma);
-        NeighbourGraph graph = NeighbourGraph.of(o1, o2, NEIGHBOURS, NEIGHBOUR_REACH * r, POTTS);
-        MotionProposer proposer = proposers.make(o1, o2, r, scale, timer);
+        MotionProposer proposer = proposers.make(o1, o2, model.resolution, model.scale, timer);
         timer.begin("Proposing motions", 0.3);
         List<RigidTransform> first = proposer.initial();
         timer.begin("Choosing motions", 0.5);
-        int min1 = options.minPartPoints(n1), min2 = options.minPartPoints(o2.size());
-        NeighbourGraph nearby = NeighbourGraph.of(o1, o2, NEARBY, options.featureRadius(r, scale), 1);
-        double labelCost = LABEL_COST_SHARE * (min1 + min2);
-        // a joint may sit anywhere across the limb the two parts share: a limb's width of slack,
-        // and a broken joint costs what a part does
-        Kinematics kinematics = new Kinematics(data, graph, options.featureRadius(r, scale), labelCost);
-        MotionSelection selection = new MotionSelection(data, graph, nearby, labelCost, min1, min2,
-                timer.deadline(), kinematics);
-        MotionSelection.Result res = selection.run(first, open -> proposer.more(Arrays.copyOfRange(open, 0, n1),
-                Arrays.copyOfRange(open, n1, open.length)));
+        MotionSelection.Result res = model.selection(timer.deadline()).run(first,
+                open -> proposer.more(Arrays.copyOfRange(open, 0, n1), Arrays.copyOfRange(open, n1, open.length)));
         timer.begin("Reading the result", 0.95);
-        Reading reading = new Reading(data, graph, res);
+        Reading reading = new Reading(model.data, model.graph, res);
         int[] input1 = prep.inputLabels(1, reading.labels1), input2 = prep.inputLabels(2, reading.labels2);
         List<Part> parts = reading.parts;
         if (prep.isThinned()) {
             parts = Part.recounted(parts, input1, input2);
         }
         timer.end();
-        JointTree tree = new JointTree(o1, graph, reading);
+        JointTree tree = new JointTree(o1, model.graph, reading);
         Segmentation s = new Segmentation(NAME, prep.input(1), prep.input(2), input1, input2, parts, tree.joints,
-                prep.inputResolution(), scale, timer.millis(), reading.explained, tree.unlinkedSets)
+                prep.inputResolution(), model.scale, timer.millis(), reading.explained, tree.unlinkedSets)
                 .stoppedAtTimeLimit(timer.deadline().reached());
         progress.progress("Done", 1.0);
         return s;
