@@ -14,6 +14,8 @@ import org.rigidparts.core.PointSet;
 import org.rigidparts.core.ProgressListener;
 import org.rigidparts.core.Segmentation;
 import org.rigidparts.core.SegmentationOptions;
+import org.rigidparts.core.RigidTransform;
+import org.rigidparts.select.EnergyAudit;
 import org.rigidparts.select.EnergySegmentation;
 import org.rigidparts.select.FixedProposals;
 
@@ -21,7 +23,7 @@ import org.rigidparts.select.FixedProposals;
 public final class Benchmark {
     public static final String CSV_HEADER =
             "case,method,accuracy,adjusted_rand,predicted_parts,true_parts,joint_error_px,scored_points,excluded_points,"
-                    + "resolution,explained,unlinked_sets,reliable,stopped_at_time_limit,accuracy_all";
+                    + "resolution,explained,unlinked_sets,reliable,stopped_at_time_limit,accuracy_all,energy,truth_energy";
 
     private Benchmark() {
     }
@@ -29,7 +31,19 @@ public final class Benchmark {
     public static Score score(String name, PointSet pose1, PointSet pose2, GroundTruth truth, Method method,
             SegmentationOptions options) {
         Segmentation s = RigidParts.segment(pose1, pose2, method, options);
-        return Evaluator.evaluate(name, s, truth);
+        Score score = Evaluator.evaluate(name, s, truth);
+        return method == Method.ENERGY ? audited(score, pose1, pose2, options, s, truth) : score;
+    }
+
+    /** The score with the energy of the answer and of the truth, where the true motions are known. */
+    private static Score audited(Score score, PointSet pose1, PointSet pose2, SegmentationOptions options,
+            Segmentation s, GroundTruth truth) {
+        List<RigidTransform> motions = truth.motionsByLabel();
+        if (motions == null) {
+            return score;
+        }
+        EnergyAudit audit = EnergyAudit.of(pose1, pose2, options, s, truth.labels(1), truth.labels(2), motions);
+        return score.withEnergies(audit.found, audit.truth);
     }
 
     /**
@@ -44,7 +58,7 @@ public final class Benchmark {
         }
         Segmentation s = EnergySegmentation.run(pose1, pose2, options, ProgressListener.NONE,
                 (o1, o2, r, scale, timer) -> new FixedProposals(truth.motions()));
-        return Evaluator.evaluate(name, s, truth);
+        return audited(Evaluator.evaluate(name, s, truth), pose1, pose2, options, s, truth);
     }
 
     /**
@@ -63,7 +77,7 @@ public final class Benchmark {
         b.append(String.format(Locale.ROOT,
                 "%d cases; mean accuracy %.3f (%.3f over all points, the joint bands too); median accuracy %.3f%n",
                 scores.size(), mean(scores, false), mean(scores, true), median(scores)));
-        return b.append(successLine(scores)).append('\n').toString();
+        return b.append(auditLine(scores)).append(successLine(scores)).append('\n').toString();
     }
 
     /**
@@ -100,6 +114,10 @@ public final class Benchmark {
         b.append(String.format(Locale.ROOT,
                 "%n%d cases; mean accuracy %.3f (%.3f over all points); median accuracy %.3f; %s%n", scores.size(),
                 mean(scores, false), mean(scores, true), median(scores), successLine(scores)));
+        String audit = auditLine(scores);
+        if (!audit.isEmpty()) {
+            b.append('\n').append(audit);
+        }
         for (int field = 0; field < SPLIT_FIELDS.length; field++) {
             String groups = groups(scores, field);
             if (!groups.isEmpty()) {
@@ -145,17 +163,42 @@ public final class Benchmark {
         StringBuilder b = new StringBuilder(CSV_HEADER).append('\n');
         for (Score s : scores) {
             boolean measured = !Double.isNaN(s.explained());
-            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s,%s,%s,%s,%.4f%n", s.name(), method,
+            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s,%s,%s,%s,%.4f,%s,%s%n", s.name(), method,
                     s.accuracy(), s.adjustedRand(), s.predictedParts(), s.trueParts(), fmt(s.jointError()),
                     s.scoredPoints(), s.excludedPoints(), s.resolution(), share(s.explained()),
                     measured ? String.valueOf(s.unlinkedSets()) : "", measured ? (s.reliable() ? "yes" : "no") : "",
-                    s.stoppedAtTimeLimit() ? "yes" : "no", s.accuracyAll()));
+                    s.stoppedAtTimeLimit() ? "yes" : "no", s.accuracyAll(), energy(s.energy()), energy(s.truthEnergy())));
         }
         File dir = file.getAbsoluteFile().getParentFile();
         if (dir != null && !dir.isDirectory() && !dir.mkdirs()) {
             throw new IOException("cannot create folder " + dir);
         }
         Files.write(file.toPath(), b.toString().getBytes(StandardCharsets.UTF_8));
+    }
+
+    private static String energy(double v) {
+        return Double.isNaN(v) ? "n/a" : String.format(Locale.ROOT, "%.1f", v);
+    }
+
+    /**
+     * Of the wrong pairs whose energies were priced, on how many the truth
+     * costs less than the answer (the search stopped short) and on how many
+     * more (the energy prefers the wrong answer); empty when none was priced.
+     */
+    public static String auditLine(List<Score> scores) {
+        int wrong = 0, cheaper = 0;
+        for (Score s : scores) {
+            if (!Double.isNaN(s.energy()) && !s.isCorrect(RIGHT_ACCURACY)) {
+                wrong++;
+                cheaper += s.truthEnergy() < s.energy() ? 1 : 0;
+            }
+        }
+        if (wrong == 0) {
+            return "";
+        }
+        return String.format(Locale.ROOT, "energy audit of the %d wrong pairs: the truth costs less than the answer "
+                + "on %d (the search stopped short), more on %d (the energy prefers the wrong answer)%n", wrong, cheaper,
+                wrong - cheaper);
     }
 
     static String share(double v) {

@@ -31,6 +31,31 @@ public final class GroundTruth {
         return motions != null;
     }
 
+    /**
+     * The true motion of label k + 1 at index k, for every label up to the
+     * highest of either pose; null unless all of them are known.
+     */
+    public List<RigidTransform> motionsByLabel() {
+        int top = 0;
+        for (int l : labels1) {
+            top = Math.max(top, l);
+        }
+        for (int l : labels2) {
+            top = Math.max(top, l);
+        }
+        if (motions == null || motions.length <= top) {
+            return null;
+        }
+        List<RigidTransform> out = new java.util.ArrayList<>();
+        for (int k = 1; k <= top; k++) {
+            if (motions[k] == null) {
+                return null;
+            }
+            out.add(motions[k]);
+        }
+        return out;
+    }
+
     /** The true motion of each part, by label from 1; empty when not known. */
     public List<RigidTransform> motions() {
         List<RigidTransform> out = new java.util.ArrayList<>();

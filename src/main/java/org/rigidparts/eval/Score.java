@@ -15,16 +15,21 @@ public final class Score {
     private final double explained;
     private final int unlinkedSets;
     private final boolean stoppedAtTimeLimit;
+    /** The energy method's energy of its answer and of the truth (EnergyAudit); NaN when not priced. */
+    private final double energy;
+    private final double truthEnergy;
 
     Score(String name, double accuracy, double accuracyAll, double adjustedRand, int predictedParts, int trueParts,
             double jointError, int scoredPoints, int excludedPoints, double resolution, double explained) {
         this(name, accuracy, accuracyAll, adjustedRand, predictedParts, trueParts, jointError, scoredPoints,
-                excludedPoints, resolution, explained, 0, false);
+                excludedPoints, resolution, explained, 0, false, Double.NaN, Double.NaN);
     }
 
     private Score(String name, double accuracy, double accuracyAll, double adjustedRand, int predictedParts,
             int trueParts, double jointError, int scoredPoints, int excludedPoints, double resolution,
-            double explained, int unlinkedSets, boolean stoppedAtTimeLimit) {
+            double explained, int unlinkedSets, boolean stoppedAtTimeLimit, double energy, double truthEnergy) {
+        this.energy = energy;
+        this.truthEnergy = truthEnergy;
         this.accuracyAll = accuracyAll;
         this.unlinkedSets = unlinkedSets;
         this.stoppedAtTimeLimit = stoppedAtTimeLimit;
@@ -75,7 +80,23 @@ public final class Score {
      */
     Score withOwnFlags(int sets, boolean stopped) {
         return new Score(name, accuracy, accuracyAll, adjustedRand, predictedParts, trueParts, jointError,
-                scoredPoints, excludedPoints, resolution, explained, sets, stopped);
+                scoredPoints, excludedPoints, resolution, explained, sets, stopped, energy, truthEnergy);
+    }
+
+    /** The same score with the energy of the answer and of the truth. */
+    public Score withEnergies(double answer, double truth) {
+        return new Score(name, accuracy, accuracyAll, adjustedRand, predictedParts, trueParts, jointError,
+                scoredPoints, excludedPoints, resolution, explained, unlinkedSets, stoppedAtTimeLimit, answer, truth);
+    }
+
+    /** The energy method's energy of its answer (see EnergyAudit); NaN when not priced. */
+    public double energy() {
+        return energy;
+    }
+
+    /** The energy of the true labelling, priced as the answer is; NaN when not priced. */
+    public double truthEnergy() {
+        return truthEnergy;
     }
 
     /**

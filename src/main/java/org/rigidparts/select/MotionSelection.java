@@ -252,7 +252,7 @@ final class MotionSelection {
     }
 
     PottsLabelling labelling(List<double[]> costs, int[] start) {
-        int n = data.nodes(), m = motions.size() + 1;
+        int n = data.nodes(), m = costs.size() + 1;
         double[] cost = new double[n * m];
         double outlier = data.outlierCost();
         for (int i = 0; i < n; i++) {
@@ -407,6 +407,30 @@ final class MotionSelection {
             costs.add(used[k] ? data.column(motions.get(k - 1), data.heldBy(held(with, k, k))) : wholes.get(k - 1));
         }
         return energy(labelling(costs, with), motions);
+    }
+
+    /**
+     * The energy of a given labelling (label k + 1 moving by motion k, 0 the
+     * outlier), each motion first refitted to its nodes as the method's
+     * refits do, then priced as the method prices its own states: each
+     * label's costs against the points it holds. This selection's own state
+     * is left alone.
+     */
+    double energyOf(int[] with, List<RigidTransform> given) {
+        List<RigidTransform> fitted = new ArrayList<>();
+        List<double[]> costs = new ArrayList<>();
+        for (int k = 1; k <= given.size(); k++) {
+            int[] member = IntList.indicesOf(with, k);
+            MotionEnergy.Target target = data.heldBy(held(with, k, k));
+            RigidTransform t = given.get(k - 1);
+            if (member.length >= 2) {
+                RigidTransform refitted = data.refit(member, t, target);
+                t = data.cost(refitted, member, target) < data.cost(t, member, target) ? refitted : t;
+            }
+            fitted.add(t);
+            costs.add(data.column(t, target));
+        }
+        return energy(labelling(costs, with), fitted);
     }
 
     /** Removes motions that label no node, renumbering the rest in order. */

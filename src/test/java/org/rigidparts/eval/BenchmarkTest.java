@@ -28,6 +28,20 @@ class BenchmarkTest {
     }
 
     @Test
+    void pricedEnergiesTellSearchMissesFromModelErrorsAmongTheWrongPairs() {
+        List<Score> priced = Arrays.asList(
+                score("a", 0.95, 3, 3).withEnergies(100, 100),
+                score("b", 0.95, 4, 3).withEnergies(120, 110),
+                score("c", 0.95, 2, 3).withEnergies(90, 130),
+                score("d", 0.50, 3, 3).withEnergies(80, 95));
+        assertEquals("energy audit of the 3 wrong pairs: the truth costs less than the answer on 1 (the search "
+                + "stopped short), more on 2 (the energy prefers the wrong answer)\n", Benchmark.auditLine(priced));
+        String[] lines = Benchmark.table("energy", priced).split("\n");
+        assertEquals("success 1/4 (25.0 %)", lines[lines.length - 1], "the success line stays last");
+        assertEquals("", Benchmark.auditLine(scores), "nothing priced, no line");
+    }
+
+    @Test
     void splitPairsAreSummedUpPerFamilyTierAndSampling() {
         assertEquals("| family | right | mean accuracy | over all points |\n|---|---:|---:|---:|\n"
                 + "| near-symmetric | 1/1 (100 %) | 0.910 | 0.860 |\n"
