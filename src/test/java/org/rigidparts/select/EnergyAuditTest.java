@@ -20,11 +20,12 @@ import org.rigidparts.core.SegmentationOptions;
 class EnergyAuditTest {
     private static final RigidTransform TURN = RigidTransform.rotationAbout(Math.toRadians(30), TwoBars.JOINT_X, 0);
 
+    private final int[][] truth = new int[2][];
+    private final PointSet[] p = TwoBars.make(30, truth);
+    private final SegmentationOptions options = SegmentationOptions.defaults();
+
     @Test
     void aRightAnswerCostsWhatTheTruthCosts() {
-        int[][] truth = new int[2][];
-        PointSet[] p = TwoBars.make(30, truth);
-        SegmentationOptions options = SegmentationOptions.defaults();
         Segmentation s = RigidParts.segment(p[0], p[1], Method.ENERGY, options);
         assertEquals(2, s.parts().size(), "the method finds both bars");
         EnergyAudit audit = EnergyAudit.of(p[0], p[1], options, s, truth[0], truth[1],
@@ -35,9 +36,7 @@ class EnergyAuditTest {
 
     @Test
     void theTruthIsCheaperThanOneMotionForBothBars() {
-        int[][] truth = new int[2][];
-        PointSet[] p = TwoBars.make(30, truth);
-        EnergyModel model = new EnergyModel(p[0], p[1], SegmentationOptions.defaults());
+        EnergyModel model = new EnergyModel(p[0], p[1], options);
         MotionSelection pricing = model.selection(org.rigidparts.core.Deadline.NONE);
         int n = model.pose1.size() + model.pose2.size();
         int[] labels = new int[n], one = new int[n];
@@ -57,9 +56,6 @@ class EnergyAuditTest {
 
     @Test
     void aTrueLabelWithoutItsMotionIsRefused() {
-        int[][] truth = new int[2][];
-        PointSet[] p = TwoBars.make(30, truth);
-        SegmentationOptions options = SegmentationOptions.defaults();
         Segmentation s = RigidParts.segment(p[0], p[1], Method.ENERGY, options);
         List<RigidTransform> onlyFirst = Collections.singletonList(RigidTransform.IDENTITY);
         assertThrows(IllegalArgumentException.class, () -> EnergyAudit.of(p[0], p[1], options, s, truth[0],
