@@ -68,8 +68,7 @@ public final class EnergySegmentation {
         MotionProposer proposer = proposers.make(o1, o2, model.resolution, model.scale, timer);
         timer.begin("Proposing motions", 0.3);
         List<RigidTransform> first = proposer.initial();
-        timer.begin("Choosing motions", 0.5);
-        MotionSelection.Result res = model.selection(timer.deadline()).run(first,
+        MotionSelection.Result res = RestartedSelection.run(model, timer, first,
                 open -> proposer.more(Arrays.copyOfRange(open, 0, n1), Arrays.copyOfRange(open, n1, open.length)));
         timer.begin("Reading the result", 0.95);
         Reading reading = new Reading(model.data, model.graph, res);

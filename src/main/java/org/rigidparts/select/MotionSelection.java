@@ -66,15 +66,17 @@ final class MotionSelection {
     /** Per motion, each node's cost against the whole hulls. */
     final List<double[]> wholes = new ArrayList<>();
     int[] labels;
+    /** The motions the first greedy choice took, in order (see RestartedSelection). */
+    final List<RigidTransform> picks = new ArrayList<>();
+
+    /** The kinematic term, or null for none. */
+    private final Kinematics kinematics;
 
     /**
      * @param labelCost what a motion in use costs, in the data term's units (squared sigmas)
      * @param minPart1 fewest pose-1 points of a part ({@code minPart2}: pose 2); fewer unexplained
      *        nodes than both together are not worth asking the proposer about
      */
-    /** The kinematic term, or null for none. */
-    private final Kinematics kinematics;
-
     MotionSelection(MotionEnergy data, NeighbourGraph graph, NeighbourGraph nearby, double labelCost, int minPart1,
             int minPart2, Deadline deadline, Kinematics kinematics) {
         this.minPart1 = minPart1;
@@ -94,6 +96,7 @@ final class MotionSelection {
         double[] current = new double[n];
         Arrays.fill(current, data.outlierCost());
         addGreedily(proposals, current);
+        picks.addAll(motions);
         labels = cheapest();
         double energy = Double.POSITIVE_INFINITY;
         double bestEnergy = Double.POSITIVE_INFINITY;
@@ -281,10 +284,6 @@ final class MotionSelection {
     }
 
     /** The nodes labelled a or b, or unexplained (label 0), which either may claim. */
-    private boolean[] held(int a, int b) {
-        return held(labels, a, b);
-    }
-
     static boolean[] held(int[] labels, int a, int b) {
         boolean[] out = new boolean[labels.length];
         for (int i = 0; i < labels.length; i++) {
@@ -302,7 +301,7 @@ final class MotionSelection {
      */
     private void restrict() {
         for (int k = 1; k <= motions.size(); k++) {
-            columns.set(k - 1, data.column(motions.get(k - 1), data.heldBy(held(k, k))));
+            columns.set(k - 1, data.column(motions.get(k - 1), data.heldBy(held(labels, k, k))));
         }
     }
 
@@ -313,7 +312,7 @@ final class MotionSelection {
             if (member.length < 2) {
                 continue;
             }
-            MotionEnergy.Target target = data.heldBy(held(k, k));
+            MotionEnergy.Target target = data.heldBy(held(labels, k, k));
             RigidTransform t = data.refit(member, motions.get(k - 1), target);
             double[] c = data.column(t, target);
             // both against the points the label holds now, which the last expansion changed

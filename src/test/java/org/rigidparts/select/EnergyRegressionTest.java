@@ -16,11 +16,10 @@ import org.rigidparts.imagej.CaseFiles;
  * The energy method on the 20 committed cases, with the default parameters.
  * It is still behind the feature method (docs/benchmarks.md), so this holds
  * what it measured, just under: all six chains and lamps right (true part
- * count, accuracy at least 0.90), 12 of 20 in all, mean accuracy 0.908.
- * Since the proposals take every patch seed's best alignments (more right
- * pairs on the tune and test splits), the left-right symmetric puppet gives
- * some limb chains their mirror twins' motions: 6 of its 14 poses are right,
- * against 11 with the old cap (docs/energy.md). Runs are deterministic.
+ * count, accuracy at least 0.90), 15 of 20 in all, mean accuracy 0.928.
+ * The left-right symmetric puppet lets some limb chains take their mirror
+ * twins' motions: 9 of its 14 poses are right since the search restarts
+ * (6 before, docs/energy.md). Runs are deterministic.
  */
 class EnergyRegressionTest {
     private static final String[] CASES = {"chain2-dense", "chain2-traced", "chain3-dense", "chain3-traced",
@@ -59,8 +58,8 @@ class EnergyRegressionTest {
         Tally t = new Tally(c -> Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), Method.ENERGY,
                 SegmentationOptions.defaults()));
         assertTrue(t.simpleRight >= 6, t.simpleRight + " of 6 chains and lamps right; wrong:" + t.wrong);
-        assertTrue(t.right >= 12, t.right + " of 20 right; wrong:" + t.wrong);
-        assertTrue(t.mean() >= 0.907, "mean accuracy " + t.mean());
+        assertTrue(t.right >= 15, t.right + " of 20 right; wrong:" + t.wrong);
+        assertTrue(t.mean() >= 0.927, "mean accuracy " + t.mean());
     }
 
     /**
