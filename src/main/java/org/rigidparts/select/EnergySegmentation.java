@@ -68,8 +68,7 @@ public final class EnergySegmentation {
         MotionProposer proposer = proposers.make(o1, o2, model.resolution, model.scale, timer);
         timer.begin("Proposing motions", 0.3);
         List<RigidTransform> first = proposer.initial();
-        MotionSelection.Result res = RestartedSelection.run(model, timer, first,
-                open -> proposer.more(Arrays.copyOfRange(open, 0, n1), Arrays.copyOfRange(open, n1, open.length)));
+        MotionSelection.Result res = RestartedSelection.run(model, timer, first, asking(proposer, n1));
         timer.begin("Reading the result", 0.95);
         Reading reading = new Reading(model.data, model.graph, res);
         int[] input1 = prep.inputLabels(1, reading.labels1), input2 = prep.inputLabels(2, reading.labels2);
@@ -84,6 +83,11 @@ public final class EnergySegmentation {
                 .stoppedAtTimeLimit(timer.deadline().reached());
         progress.progress("Done", 1.0);
         return s;
+    }
+
+    /** The selection's way to ask the proposer: its flags of unexplained nodes split by pose. */
+    static MotionSelection.Proposer asking(MotionProposer proposer, int n1) {
+        return open -> proposer.more(Arrays.copyOfRange(open, 0, n1), Arrays.copyOfRange(open, n1, open.length));
     }
 
     /** Parts numbered by size, largest first, with their motions, residuals and contacts. */

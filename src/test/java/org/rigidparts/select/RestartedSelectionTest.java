@@ -58,9 +58,7 @@ class RestartedSelectionTest {
         StageTimer timer = new StageTimer(ProgressListener.NONE);
         FeatureProposals proposer = new FeatureProposals(model.pose1, model.pose2, options, model.resolution,
                 model.scale, timer);
-        int n1 = model.pose1.size();
-        MotionSelection.Proposer more = open -> proposer.more(Arrays.copyOfRange(open, 0, n1),
-                Arrays.copyOfRange(open, n1, open.length));
+        MotionSelection.Proposer more = EnergySegmentation.asking(proposer, model.pose1.size());
         List<RigidTransform> first = proposer.initial();
         return single != null ? single.run(first, more) : RestartedSelection.run(model, timer, first, more);
     }
