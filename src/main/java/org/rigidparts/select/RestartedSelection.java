@@ -19,8 +19,8 @@ import org.rigidparts.core.StageTimer;
 final class RestartedSelection {
     /**
      * Picks barred in turn, at most. On the tune split, barring the first 3
-     * or 8 put 148 and 149 of 312 pairs right (142 with none), at about 2.5
-     * and 4.3 times the selection's time: the cheaper stays.
+     * or 8 put 148 and 149 of 312 pairs right (142 with none), at 2.75 and
+     * 4.3 times the split's whole time: the cheaper stays.
      */
     static final int BARRED_PICKS = 3;
 
