@@ -18,12 +18,18 @@ public final class PreparedPair {
 
     private PreparedPair(PointSet input1, PointSet input2, int[] kept1, int[] kept2, double resolution,
             PreparedPair full) {
+        this(input1, input2, kept1, kept2, input1.subset(kept1), input2.subset(kept2), resolution, full);
+    }
+
+    /** Object point k of a pose is where input point kept[k] was moved to (see {@link #centred}). */
+    private PreparedPair(PointSet input1, PointSet input2, int[] kept1, int[] kept2, PointSet object1,
+            PointSet object2, double resolution, PreparedPair full) {
         this.input1 = input1;
         this.input2 = input2;
         this.kept1 = kept1;
         this.kept2 = kept2;
-        this.object1 = input1.subset(kept1);
-        this.object2 = input2.subset(kept2);
+        this.object1 = object1;
+        this.object2 = object2;
         this.resolution = resolution;
         this.full = full;
     }
@@ -85,9 +91,34 @@ public final class PreparedPair {
         for (int k = 0; k < w2.length; k++) {
             k2[k] = kept2[w2[k]];
         }
-        double r = Math.max(Resolution.medianNearestNeighbourDistance(input1.subset(k1)),
-                Resolution.medianNearestNeighbourDistance(input2.subset(k2)));
-        return new PreparedPair(input1, input2, k1, k2, r > 0 ? r : spacing, this);
+        PointSet o1 = object1.subset(w1), o2 = object2.subset(w2);
+        double r = Math.max(Resolution.medianNearestNeighbourDistance(o1), Resolution.medianNearestNeighbourDistance(o2));
+        return new PreparedPair(input1, input2, k1, k2, o1, o2, r > 0 ? r : spacing, this);
+    }
+
+    /**
+     * This pair with hulls drawn by a thick pen moved onto their centre
+     * lines ({@link Centreline}) and sampled there at the resolution, as a
+     * line one pixel wide would be; itself when both poses are thin. Labels
+     * reach the other points as after {@link #thinned}: each takes its
+     * nearest working point's.
+     */
+    public PreparedPair centred() {
+        PointSet m1 = Centreline.of(object1, resolution), m2 = Centreline.of(object2, resolution);
+        if (m1 == object1 && m2 == object2) {
+            return this;
+        }
+        int[] w1 = Thinning.poissonDisc(m1, resolution), w2 = Thinning.poissonDisc(m2, resolution);
+        int[] k1 = new int[w1.length], k2 = new int[w2.length];
+        for (int k = 0; k < w1.length; k++) {
+            k1[k] = kept1[w1[k]];
+        }
+        for (int k = 0; k < w2.length; k++) {
+            k2[k] = kept2[w2[k]];
+        }
+        PointSet o1 = m1.subset(w1), o2 = m2.subset(w2);
+        double r = Math.max(Resolution.medianNearestNeighbourDistance(o1), Resolution.medianNearestNeighbourDistance(o2));
+        return new PreparedPair(input1, input2, k1, k2, o1, o2, r > 0 ? r : resolution, this);
     }
 
     /** True when this pair works on a thinned subset of the object points. */

@@ -28,7 +28,7 @@ final class EnergyModel {
     final Kinematics kinematics;
 
     EnergyModel(PointSet input1, PointSet input2, SegmentationOptions options) {
-        prep = PreparedPair.prepare(input1, input2, options).thinned(options.workingPoints());
+        prep = PreparedPair.prepare(input1, input2, options).centred().thinned(options.workingPoints());
         resolution = prep.resolution();
         scale = prep.scale();
         pose1 = prep.object(1);
