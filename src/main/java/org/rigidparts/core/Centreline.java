@@ -12,6 +12,13 @@ package org.rigidparts.core;
 public final class Centreline {
     /** Bands at most this many spacings wide count as thin: a band of two pixels measures about 2. */
     static final double THIN = 1.5;
+    /**
+     * Share of points in a full 2 x 2 block, at least, of a pen's band: the
+     * pens of the tune split measure 1.0, filled silhouettes with outlines a pixel
+     * wide 0.5 to 0.85 (their limbs under 11 px stay filled strokes), and
+     * they are left as they are.
+     */
+    static final double BAND = 0.9;
     /** Mean-shift steps: each takes a point more than half way to the midline. */
     static final int STEPS = 5;
 
@@ -30,27 +37,45 @@ public final class Centreline {
      * steps.
      */
     public static double width(PointSet p, double spacing) {
+        return shares(p, spacing)[0];
+    }
+
+    /**
+     * The width ({@link #width}) and the share of points that are a corner
+     * of some full 2 x 2 block: on a pen's band every point is, on a filled
+     * silhouette's outline one pixel wide none is, so a hull whose thin
+     * limbs were kept as filled strokes but whose other parts are outlines
+     * is not a pen's band.
+     */
+    static double[] shares(PointSet p, double spacing) {
         int n = p.size();
         if (n == 0 || !(spacing > 0)) {
-            return 0;
+            return new double[] {0, 0};
         }
-        long[] cells = new long[n];
+        long[] sorted = new long[n];
         for (int i = 0; i < n; i++) {
-            cells[i] = cell(Math.round(p.x(i) / spacing), Math.round(p.y(i) / spacing));
+            sorted[i] = cell(Math.round(p.x(i) / spacing), Math.round(p.y(i) / spacing));
         }
-        long[] sorted = cells.clone();
         java.util.Arrays.sort(sorted);
-        int full = 0;
+        int full = 0, corner = 0;
         for (int i = 0; i < n; i++) {
             long cx = Math.round(p.x(i) / spacing), cy = Math.round(p.y(i) / spacing);
-            if (java.util.Arrays.binarySearch(sorted, cell(cx + 1, cy)) >= 0
-                    && java.util.Arrays.binarySearch(sorted, cell(cx, cy + 1)) >= 0
-                    && java.util.Arrays.binarySearch(sorted, cell(cx + 1, cy + 1)) >= 0) {
-                full++;
+            boolean first = false, any = false;
+            for (int dy = -1; dy <= 0; dy++) {
+                for (int dx = -1; dx <= 0; dx++) {
+                    boolean block = true;
+                    for (int k = 0; k < 4 && block; k++) {
+                        block = java.util.Arrays.binarySearch(sorted, cell(cx + dx + k % 2, cy + dy + k / 2)) >= 0;
+                    }
+                    first |= block && dx == 0 && dy == 0;
+                    any |= block;
+                }
             }
+            full += first ? 1 : 0;
+            corner += any ? 1 : 0;
         }
         double f = Math.min(0.9, full / (double) n);
-        return 1 / (1 - f);
+        return new double[] {1 / (1 - f), corner / (double) n};
     }
 
     private static long cell(long cx, long cy) {
@@ -60,11 +85,12 @@ public final class Centreline {
     /**
      * The points moved onto the middle of their band, in the same order, or
      * {@code p} itself when the band is thin ({@link #width} at most
-     * {@link #THIN}).
+     * {@link #THIN}) or is no band ({@link #BAND}).
      */
     public static PointSet of(PointSet p, double spacing) {
-        double w = width(p, spacing);
-        if (w <= THIN) {
+        double[] shares = shares(p, spacing);
+        double w = shares[0];
+        if (w <= THIN || shares[1] < BAND) {
             return p;
         }
         int n = p.size();

@@ -84,16 +84,7 @@ public final class PreparedPair {
             }
             spacing *= 1.05 * got / maxPoints;
         }
-        int[] k1 = new int[w1.length], k2 = new int[w2.length];
-        for (int k = 0; k < w1.length; k++) {
-            k1[k] = kept1[w1[k]];
-        }
-        for (int k = 0; k < w2.length; k++) {
-            k2[k] = kept2[w2[k]];
-        }
-        PointSet o1 = object1.subset(w1), o2 = object2.subset(w2);
-        double r = Math.max(Resolution.medianNearestNeighbourDistance(o1), Resolution.medianNearestNeighbourDistance(o2));
-        return new PreparedPair(input1, input2, k1, k2, o1, o2, r > 0 ? r : spacing, this);
+        return working(object1, object2, w1, w2, spacing);
     }
 
     /**
@@ -108,7 +99,15 @@ public final class PreparedPair {
         if (m1 == object1 && m2 == object2) {
             return this;
         }
-        int[] w1 = Thinning.poissonDisc(m1, resolution), w2 = Thinning.poissonDisc(m2, resolution);
+        return working(m1, m2, Thinning.poissonDisc(m1, resolution), Thinning.poissonDisc(m2, resolution), resolution);
+    }
+
+    /**
+     * The pair on points w1 and w2 of m1 and m2 (this pair's object points,
+     * moved or not), each kept for the input point it came from, at the
+     * resolution estimated on them ({@code fallback} if that is 0).
+     */
+    private PreparedPair working(PointSet m1, PointSet m2, int[] w1, int[] w2, double fallback) {
         int[] k1 = new int[w1.length], k2 = new int[w2.length];
         for (int k = 0; k < w1.length; k++) {
             k1[k] = kept1[w1[k]];
@@ -118,7 +117,7 @@ public final class PreparedPair {
         }
         PointSet o1 = m1.subset(w1), o2 = m2.subset(w2);
         double r = Math.max(Resolution.medianNearestNeighbourDistance(o1), Resolution.medianNearestNeighbourDistance(o2));
-        return new PreparedPair(input1, input2, k1, k2, o1, o2, r > 0 ? r : resolution, this);
+        return new PreparedPair(input1, input2, k1, k2, o1, o2, r > 0 ? r : fallback, this);
     }
 
     /** True when this pair works on a thinned subset of the object points. */

@@ -45,6 +45,22 @@ class CentrelineTest {
     }
 
     @Test
+    void leavesAnOutlineWithAFilledStrokeAlone() {
+        // as a filled silhouette loads: a body's outline a pixel wide, a thin limb kept as its filled stroke
+        PointSet outline = ring(60, 1), limb = ring(20, 4);
+        double[] x = new double[outline.size() + limb.size()], y = new double[x.length];
+        for (int i = 0; i < x.length; i++) {
+            PointSet from = i < outline.size() ? outline : limb;
+            int k = i < outline.size() ? i : i - outline.size();
+            x[i] = from.x(k);
+            y[i] = from.y(k);
+        }
+        PointSet both = new PointSet(x, y);
+        assertTrue(Centreline.width(both, 1) > Centreline.THIN, "wide on average");
+        assertSame(both, Centreline.of(both, 1));
+    }
+
+    @Test
     void movesAThickBandOntoItsMidline() {
         for (int w = 2; w <= 5; w++) {
             PointSet band = ring(60, w);
