@@ -26,6 +26,7 @@ final class EnergyModel {
     final int minPart2;
     final double labelCost;
     final Kinematics kinematics;
+    final Pieces pieces;
 
     EnergyModel(PointSet input1, PointSet input2, SegmentationOptions options) {
         prep = PreparedPair.prepare(input1, input2, options).centred().thinned(options.workingPoints());
@@ -47,9 +48,10 @@ final class EnergyModel {
         // a joint may sit anywhere across the limb the two parts share: a limb's width of slack,
         // and a broken joint costs what a part does
         kinematics = new Kinematics(data, graph, options.featureRadius(r, scale), labelCost);
+        pieces = new Pieces(pose1, pose2, options.featureRadius(r, scale), minPart1, minPart2);
     }
 
     MotionSelection selection(Deadline deadline) {
-        return new MotionSelection(data, graph, nearby, labelCost, minPart1, minPart2, deadline, kinematics);
+        return new MotionSelection(data, graph, nearby, labelCost, minPart1, minPart2, deadline, kinematics, pieces);
     }
 }

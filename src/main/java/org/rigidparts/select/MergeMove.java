@@ -54,6 +54,7 @@ final class MergeMove {
                     under[f * m + k] += s.wholes.get(k - 1)[i];
                 }
             }
+            int piecesNow = s.extraPieces(s.labels, m, -1, -1);
             int bestA = -1, bestB = -1;
             double bestDelta = 0;
             for (int a = 1; a < m; a++) {
@@ -68,7 +69,9 @@ final class MergeMove {
                         double before = under[a * m + a] + under[b * m + b];
                         double rise = Math.min(under[a * m + a] + under[b * m + a],
                                 under[a * m + b] + under[b * m + b]) - before;
-                        double saved = between[ab] + s.labelCost;
+                        // one motion over pieces a limb apart still pays for each piece
+                        int pieces = s.extraPieces(s.labels, m, a, b) - piecesNow;
+                        double saved = between[ab] + s.labelCost * (1 - pieces);
                         if (near[ab] || rise - saved <= MERGE_RISE * (size[a] + size[b])) {
                             evaluate(s, a, b, before, saved, ab, delta, fit);
                         }

@@ -17,8 +17,10 @@ import org.rigidparts.core.RigidTransform;
  * lowered by moves: expansion moves on the labels, a refit of each motion to
  * its points, merges of two motions into one refitted to both (which is what
  * joins the fragments of one part along a straight edge, whose motions
- * differ by noise), drops of motions that do not pay their cost, and the
- * kinematic move; points that stay unexplained ask the proposer, and
+ * differ by noise), splits of a label's pieces a limb apart into parts of
+ * their own ({@link SplitMove}; each piece beyond a label's first pays the
+ * label cost, see {@link Pieces}), drops of motions that do not pay their
+ * cost ({@link DropMove}), and the kinematic move; points that stay unexplained ask the proposer, and
  * {@link JointProposals}, for more. Since the restricted costs change with
  * the labels, a round can raise the energy: the lowest state seen at the end
  * of a round is the result. Label 0 is the outlier.
@@ -56,9 +58,10 @@ final class MotionSelection {
     /** Pairs of points within a limb's width: the parts they join are tried as one (see mergeBest). */
     final NeighbourGraph nearby;
     final double labelCost;
+    final Pieces pieces;
     final int minNodes;
-    private final int minPart1;
-    private final int minPart2;
+    final int minPart1;
+    final int minPart2;
     final Deadline deadline;
     final List<RigidTransform> motions = new ArrayList<>();
     /** Per motion, each node's cost against the points its label holds (see restrict). */
@@ -78,7 +81,8 @@ final class MotionSelection {
      *        nodes than both together are not worth asking the proposer about
      */
     MotionSelection(MotionEnergy data, NeighbourGraph graph, NeighbourGraph nearby, double labelCost, int minPart1,
-            int minPart2, Deadline deadline, Kinematics kinematics) {
+            int minPart2, Deadline deadline, Kinematics kinematics, Pieces pieces) {
+        this.pieces = pieces;
         this.minPart1 = minPart1;
         this.minPart2 = minPart2;
         this.kinematics = kinematics;
@@ -115,9 +119,10 @@ final class MotionSelection {
             refitAll();
             // past the time limit the round still cleans up (drops, merges check it themselves)
             boolean moved = kinematics != null && !deadline.reached() && KinematicMove.apply(this, kinematics);
-            dropUnpaid();
+            DropMove.unpaid(this);
             MergeMove.all(this);
-            dropUnpaid();
+            SplitMove.all(this);
+            DropMove.unpaid(this);
             compact();
             double now = energy();
             if (now < bestEnergy) {
@@ -165,7 +170,7 @@ final class MotionSelection {
         return new Result(labels.clone(), out, energy(), round);
     }
 
-    /** The whole energy: data, Potts, and the cost of each motion that labels a node. */
+    /** The whole energy: data, Potts, the cost of each motion that labels a node and of each extra piece. */
     double energy() {
         return energy(labelling(), motions);
     }
@@ -180,7 +185,13 @@ final class MotionSelection {
         for (int m = 1; m < used.length; m++) {
             k += used[m] ? 1 : 0;
         }
-        return l.energy() + labelCost * k + (kinematics == null ? 0 : kinematics.energy(l.label, with));
+        return l.energy() + labelCost * (k + extraPieces(l.label, with.size() + 1, -1, -1))
+                + (kinematics == null ? 0 : kinematics.energy(l.label, with));
+    }
+
+    /** Pieces beyond one per label (labels a and b as one; -1 for none), each paying as a part does. */
+    int extraPieces(int[] with, int labelCount, int a, int b) {
+        return pieces == null ? 0 : pieces.extra(with, labelCount, a, b);
     }
 
     /**
@@ -299,7 +310,7 @@ final class MotionSelection {
      * motion then explains a point only if it carries it onto its own part,
      * which most chance alignments with another part's outline do not survive.
      */
-    private void restrict() {
+    void restrict() {
         for (int k = 1; k <= motions.size(); k++) {
             columns.set(k - 1, data.column(motions.get(k - 1), data.heldBy(held(labels, k, k))));
         }
@@ -327,85 +338,22 @@ final class MotionSelection {
         }
     }
 
-    /**
-     * Drops each motion with fewer than the fewest points of a part in
-     * either pose, and then, smallest first, each whose drop lowers the
-     * energy: its nodes take their best other label, node by node against
-     * the neighbours' labels at the time, and the energy is measured with
-     * every label's costs restricted to the points it then holds.
-     */
-    private void dropUnpaid() {
-        int m = motions.size() + 1;
-        // the dropped nodes choose among the other labels against the whole hulls, as merges do:
-        // when two alike parts trade halves, no label holds their images until the next restriction
-        PottsLabelling l = labelling(wholes);
-        int[] sizes = new int[m], sizes1 = new int[m];
-        for (int i = 0; i < labels.length; i++) {
-            sizes[labels[i]]++;
-            sizes1[labels[i]] += i < data.n1 ? 1 : 0;
-        }
-        Integer[] order = new Integer[m - 1];
-        for (int k = 1; k < m; k++) {
-            order[k - 1] = k;
-        }
-        Arrays.sort(order, (x, y) -> Integer.compare(sizes[x], sizes[y]));
-        double kept = Double.NaN;
-        for (int k : order) {
-            if (sizes[k] == 0) {
-                continue;
-            }
-            // a part must be seen in both poses with the points a part needs at least
-            boolean tooSmall = sizes1[k] < minPart1 || sizes[k] - sizes1[k] < minPart2;
-            int[] before = l.label.clone();
-            for (int i = 0; i < l.nodes; i++) {
-                if (l.label[i] != k) {
-                    continue;
-                }
-                int bestLabel = 0;
-                double best = Double.POSITIVE_INFINITY;
-                for (int f = 0; f < m; f++) {
-                    if (f != k) {
-                        double c = l.cost(i, f) + l.smoothCost(i, f);
-                        if (c < best) {
-                            best = c;
-                            bestLabel = f;
-                        }
-                    }
-                }
-                l.label[i] = bestLabel;
-            }
-            if (tooSmall) {
-                kept = Double.NaN;
-                continue;
-            }
-            // the node-by-node move is judged by the energy itself, each label's costs measured
-            // against the points it holds after the move (whole-hull costs alone let a dropped
-            // leg's points go to any motion that lays them near some outline)
-            if (Double.isNaN(kept)) {
-                kept = restrictedEnergy(before);
-            }
-            double after = restrictedEnergy(l.label);
-            if (after < kept) {
-                kept = after;
-            } else {
-                System.arraycopy(before, 0, l.label, 0, l.nodes);
-            }
-        }
-        labels = l.label;
-        restrict();
+    /** The energy of a labelling with each motion's costs measured against the points it holds there. */
+    double restrictedEnergy(int[] with) {
+        return restrictedEnergy(with, motions, wholes);
     }
 
-    /** The energy of a labelling with each motion's costs measured against the points it holds there. */
-    private double restrictedEnergy(int[] with) {
-        boolean[] used = new boolean[motions.size() + 1];
+    /** The same for given motions and their whole-hull costs. */
+    double restrictedEnergy(int[] with, List<RigidTransform> given, List<double[]> whole) {
+        boolean[] used = new boolean[given.size() + 1];
         for (int f : with) {
             used[f] = true;
         }
         List<double[]> costs = new ArrayList<>();
-        for (int k = 1; k <= motions.size(); k++) {
-            costs.add(used[k] ? data.column(motions.get(k - 1), data.heldBy(held(with, k, k))) : wholes.get(k - 1));
+        for (int k = 1; k <= given.size(); k++) {
+            costs.add(used[k] ? data.column(given.get(k - 1), data.heldBy(held(with, k, k))) : whole.get(k - 1));
         }
-        return energy(labelling(costs, with), motions);
+        return energy(labelling(costs, with), given);
     }
 
     /**

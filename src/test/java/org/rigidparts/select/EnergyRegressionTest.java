@@ -16,7 +16,7 @@ import org.rigidparts.imagej.CaseFiles;
  * The energy method on the 20 committed cases, with the default parameters.
  * It is still behind the feature method (docs/benchmarks.md), so this holds
  * what it measured, just under: all six chains and lamps right (true part
- * count, accuracy at least 0.90), 15 of 20 in all, mean accuracy 0.928.
+ * count, accuracy at least 0.90), 15 of 20 in all, mean accuracy 0.932.
  * The left-right symmetric puppet lets some limb chains take their mirror
  * twins' motions: 9 of its 14 poses are right since the search restarts
  * (6 before, docs/energy.md). Runs are deterministic.
@@ -59,7 +59,7 @@ class EnergyRegressionTest {
                 SegmentationOptions.defaults()));
         assertTrue(t.simpleRight >= 6, t.simpleRight + " of 6 chains and lamps right; wrong:" + t.wrong);
         assertTrue(t.right >= 15, t.right + " of 20 right; wrong:" + t.wrong);
-        assertTrue(t.mean() >= 0.927, "mean accuracy " + t.mean());
+        assertTrue(t.mean() >= 0.931, "mean accuracy " + t.mean());
     }
 
     /**

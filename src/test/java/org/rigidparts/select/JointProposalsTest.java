@@ -26,7 +26,7 @@ class JointProposalsTest {
         NeighbourGraph nearby = NeighbourGraph.of(p[0], p[1], 16, 6, 1);
         int n1 = data.n1;
         Kinematics kinematics = new Kinematics(data, graph, 10, 1);
-        MotionSelection s = new MotionSelection(data, graph, nearby, 1, 5, 5, Deadline.NONE, kinematics);
+        MotionSelection s = new MotionSelection(data, graph, nearby, 1, 5, 5, Deadline.NONE, kinematics, null);
         s.motions.add(RigidTransform.IDENTITY);
         s.labels = new int[data.nodes()];
         boolean[] open = new boolean[data.nodes()];

@@ -25,7 +25,7 @@ class MotionSelectionTest {
         NeighbourGraph graph = NeighbourGraph.of(p[0], p[1], 8, 2.5, 2);
         NeighbourGraph nearby = NeighbourGraph.of(p[0], p[1], 16, 6, 1);
         int n = data.nodes();
-        return new MotionSelection(data, graph, nearby, 0.02 * n, (int) (0.01 * n), (int) (0.01 * n), Deadline.NONE, null).run(proposals,
+        return new MotionSelection(data, graph, nearby, 0.02 * n, (int) (0.01 * n), (int) (0.01 * n), Deadline.NONE, null, null).run(proposals,
                 null);
     }
 
