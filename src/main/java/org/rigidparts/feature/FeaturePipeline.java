@@ -41,7 +41,11 @@ public final class FeaturePipeline {
             ProgressListener progress) {
         StageTimer timer = new StageTimer(progress, Deadline.in(options.timeLimitSeconds()));
         timer.begin("Removing noise", 0.0);
-        PreparedPair prep = PreparedPair.prepare(pose1, pose2, options).thinned(options.workingPoints());
+        // the working set comes from the centre lines of thick pens; the thesis's own method
+        // (working points 0) works on every point as given
+        PreparedPair cleaned = PreparedPair.prepare(pose1, pose2, options);
+        cleaned = options.workingPoints() > 0 ? cleaned.centred() : cleaned;
+        PreparedPair prep = cleaned.thinned(options.workingPoints());
         double r = prep.resolution(), scale = prep.scale();
         PointSet o1 = prep.object(1), o2 = prep.object(2);
 
@@ -80,9 +84,9 @@ public final class FeaturePipeline {
         }
         // the polish labels the points of a finer set, every point up to POLISH_FACTOR working sets
         PreparedPair labelled = prep;
-        if (refined != null && prep.isThinned()) {
+        if (refined != null && prep != cleaned) {
             timer.begin("Full-resolution polish", 0.97);
-            labelled = prep.full().thinned(POLISH_FACTOR * options.workingPoints());
+            labelled = cleaned.thinned(POLISH_FACTOR * options.workingPoints());
             refined = polish(prep, labelled, refined, options);
         }
         if (refined != null) {

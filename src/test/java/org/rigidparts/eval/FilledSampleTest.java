@@ -15,8 +15,8 @@ import org.rigidparts.generate.Splits;
  * the boundary it reads, sit just under what was measured on them.
  */
 class FilledSampleTest {
-    /** Measured with evaluate on the files of the filled test split: 5 of these 8 right, mean accuracy 0.9302
-     * (0.9166 before holes' rims were kept as object, NoiseFilter). */
+    /** Measured with evaluate on the files of the filled test split: 5 of these 8 right, mean accuracy 0.9316
+     * (0.9302 before the all-thin rods were read on their centre lines, Centreline). */
     static final int RIGHT_FLOOR = 5;
     static final double ACCURACY_FLOOR = 0.930;
 

@@ -31,10 +31,10 @@ class SplitSampleTest {
         return idx;
     }
 
-    /** Measured with evaluate on the files of the test split: 17 of the 30 right, mean accuracy 0.7823
-     * (0.7797 before enclosed pieces of hull were kept, NoiseFilter). */
-    static final int RIGHT_FLOOR = 17;
-    static final double ACCURACY_FLOOR = 0.782;
+    /** Measured with evaluate on the files of the test split: 19 of the 30 right, mean accuracy 0.8286
+     * (17 and 0.7823 before thick pens were read on their centre lines, Centreline). */
+    static final int RIGHT_FLOOR = 19;
+    static final double ACCURACY_FLOOR = 0.828;
 
     @Test
     void theDefaultFeatureMethodOnThirtyPairsOfTheTestSplit() throws Exception {
