@@ -51,15 +51,19 @@ final class Pieces {
             if (f == b && a >= 0) {
                 continue;
             }
-            int g = f == a ? b : -1;
-            total += Math.max(0, Math.min(pieces(label, f, g, 0).length, pieces(label, f, g, 1).length) - 1);
+            total += extraOf(label, f, f == a ? b : -1);
         }
         return total;
     }
 
     /** The pieces of label f beyond its first. */
     int extraOf(int[] label, int f) {
-        return Math.max(0, Math.min(pieces(label, f, -1, 0).length, pieces(label, f, -1, 1).length) - 1);
+        return extraOf(label, f, -1);
+    }
+
+    /** The pieces of labels f and g (-1 for none) as one, beyond the first. */
+    private int extraOf(int[] label, int f, int g) {
+        return Math.max(0, Math.min(pieces(label, f, g, 0).length, pieces(label, f, g, 1).length) - 1);
     }
 
     /** The pose-1 pieces of label f with the fewest points of a part, each as its nodes, the largest first. */

@@ -23,20 +23,26 @@ final class SplitMove {
         }
         boolean any = false;
         int labels = s.motions.size() + 1;
+        double energy = Double.NaN;
         for (int f = 1; f < labels && s.motions.size() < MotionSelection.MAX_MOTIONS; f++) {
             if (s.pieces.extraOf(s.labels, f) == 0) {
                 continue;
             }
             int[][] pieces = s.pieces.pose1Pieces(s.labels, f);
             for (int q = 1; q < pieces.length && s.motions.size() < MotionSelection.MAX_MOTIONS; q++) {
-                any |= split(s, f, pieces[q]);
+                if (Double.isNaN(energy)) {
+                    energy = s.restrictedEnergy(s.labels);
+                }
+                double after = split(s, f, pieces[q], energy);
+                any |= after < energy;
+                energy = Math.min(after, energy);
             }
         }
         return any;
     }
 
-    private static boolean split(MotionSelection s, int f, int[] piece) {
-        double before = s.restrictedEnergy(s.labels);
+    /** The energy after the split when it is kept, else {@code before}. */
+    private static double split(MotionSelection s, int f, int[] piece, double before) {
         RigidTransform t = s.data.refit(piece, s.motions.get(f - 1), s.data.wholeHulls());
         double[] column = s.data.column(t);
         List<double[]> costs = new ArrayList<>(s.wholes);
@@ -52,12 +58,12 @@ final class SplitMove {
         with.add(t);
         double after = s.restrictedEnergy(l.label, with, costs);
         if (!(after < before)) {
-            return false;
+            return before;
         }
         s.motions.add(t);
         s.columns.add(column);
         s.wholes.add(column);
         s.labels = l.label;
-        return true;
+        return after;
     }
 }
