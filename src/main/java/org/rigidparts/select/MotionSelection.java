@@ -20,8 +20,8 @@ import org.rigidparts.core.RigidTransform;
  * differ by noise), splits of a label's pieces a limb apart into parts of
  * their own ({@link SplitMove}; each piece beyond a label's first pays the
  * label cost, see {@link Pieces}), drops of motions that do not pay their
- * cost ({@link DropMove}), and the kinematic move; points that stay unexplained ask the proposer, and
- * {@link JointProposals}, for more. Since the restricted costs change with
+ * cost ({@link DropMove}), and the kinematic move; points that stay
+ * unexplained ask the proposer, and {@link JointProposals}, for more. Since the restricted costs change with
  * the labels, a round can raise the energy: the lowest state seen at the end
  * of a round is the result. Label 0 is the outlier.
  */

@@ -25,10 +25,11 @@ final class SplitMove {
         int labels = s.motions.size() + 1;
         double energy = Double.NaN;
         for (int f = 1; f < labels && s.motions.size() < MotionSelection.MAX_MOTIONS; f++) {
-            if (s.pieces.extraOf(s.labels, f) == 0) {
+            // most labels are one piece in pose 1, which settles it without counting pose 2
+            int[][] pieces = s.pieces.pose1Pieces(s.labels, f);
+            if (pieces.length < 2 || s.pieces.extraOf(s.labels, f) == 0) {
                 continue;
             }
-            int[][] pieces = s.pieces.pose1Pieces(s.labels, f);
             for (int q = 1; q < pieces.length && s.motions.size() < MotionSelection.MAX_MOTIONS; q++) {
                 if (Double.isNaN(energy)) {
                     energy = s.restrictedEnergy(s.labels);
