@@ -54,7 +54,11 @@ final class MergeMove {
                     under[f * m + k] += s.wholes.get(k - 1)[i];
                 }
             }
-            int piecesNow = s.extraPieces(s.labels, m, -1, -1);
+            // each label's extra pieces, counted once: a merge changes only the two it joins
+            int[] ownPieces = new int[m];
+            for (int f = 1; f < m && s.pieces != null; f++) {
+                ownPieces[f] = size[f] > 0 ? s.pieces.extraOf(s.labels, f) : 0;
+            }
             int bestA = -1, bestB = -1;
             double bestDelta = 0;
             for (int a = 1; a < m; a++) {
@@ -70,7 +74,8 @@ final class MergeMove {
                         double rise = Math.min(under[a * m + a] + under[b * m + a],
                                 under[a * m + b] + under[b * m + b]) - before;
                         // one motion over pieces a limb apart still pays for each piece
-                        int pieces = s.extraPieces(s.labels, m, a, b) - piecesNow;
+                        int pieces = s.pieces == null ? 0
+                                : s.pieces.extraOf(s.labels, a, b) - ownPieces[a] - ownPieces[b];
                         double saved = between[ab] + s.labelCost * (1 - pieces);
                         if (near[ab] || rise - saved <= MERGE_RISE * (size[a] + size[b])) {
                             evaluate(s, a, b, before, saved, ab, delta, fit);

@@ -185,13 +185,13 @@ final class MotionSelection {
         for (int m = 1; m < used.length; m++) {
             k += used[m] ? 1 : 0;
         }
-        return l.energy() + labelCost * (k + extraPieces(l.label, with.size() + 1, -1, -1))
+        return l.energy() + labelCost * (k + extraPieces(l.label, with.size() + 1))
                 + (kinematics == null ? 0 : kinematics.energy(l.label, with));
     }
 
-    /** Pieces beyond one per label (labels a and b as one; -1 for none), each paying as a part does. */
-    int extraPieces(int[] with, int labelCount, int a, int b) {
-        return pieces == null ? 0 : pieces.extra(with, labelCount, a, b);
+    /** Pieces beyond one per label, each paying as a part does. */
+    int extraPieces(int[] with, int labelCount) {
+        return pieces == null ? 0 : pieces.extra(with, labelCount);
     }
 
     /**

@@ -41,17 +41,11 @@ final class Pieces {
         }
     }
 
-    /**
-     * The pieces beyond one per label, summed over labels 1 .. labels - 1,
-     * with labels {@code a} and {@code b} taken as one (-1 for none).
-     */
-    int extra(int[] label, int labels, int a, int b) {
+    /** The pieces beyond one per label, summed over labels 1 .. labels - 1. */
+    int extra(int[] label, int labels) {
         int total = 0;
         for (int f = 1; f < labels; f++) {
-            if (f == b && a >= 0) {
-                continue;
-            }
-            total += extraOf(label, f, f == a ? b : -1);
+            total += extraOf(label, f, -1);
         }
         return total;
     }
@@ -61,8 +55,8 @@ final class Pieces {
         return extraOf(label, f, -1);
     }
 
-    /** The pieces of labels f and g (-1 for none) as one, beyond the first. */
-    private int extraOf(int[] label, int f, int g) {
+    /** The pieces of labels f and g (-1 for none) as one, beyond the first: what a merge of the two pays for. */
+    int extraOf(int[] label, int f, int g) {
         return Math.max(0, Math.min(pieces(label, f, g, 0).length, pieces(label, f, g, 1).length) - 1);
     }
 

@@ -32,7 +32,7 @@ class PiecesTest {
         Pieces apart = new Pieces(far, far, WIDTH, 5, 5);
         int[] one = labelled(40, 40, 1);
         assertEquals(1, apart.extraOf(one, 1));
-        assertEquals(1, apart.extra(one, 2, -1, -1));
+        assertEquals(1, apart.extra(one, 2));
         assertEquals(2, apart.pose1Pieces(one, 1).length);
         Pieces close = new Pieces(near, near, WIDTH, 5, 5);
         assertEquals(0, close.extraOf(one, 1), "a gap of 6 px is within a limb's width");
@@ -62,7 +62,7 @@ class PiecesTest {
         for (int i = 0; i < 80; i++) {
             label[i] = i % 40 < 20 ? 1 : 2;
         }
-        assertEquals(0, p.extra(label, 3, -1, -1));
-        assertEquals(1, p.extra(label, 3, 1, 2), "the two strokes under one motion are two parts");
+        assertEquals(0, p.extra(label, 3));
+        assertEquals(1, p.extraOf(label, 1, 2), "the two strokes under one motion are two parts");
     }
 }
