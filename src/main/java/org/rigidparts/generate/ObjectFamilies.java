@@ -102,7 +102,11 @@ public final class ObjectFamilies {
     /**
      * Pliers, scissors or a clamp: two long parts that cross at a pivot in
      * the middle of both, each a jaw on one side and a handle on the other;
-     * a clamp adds a third part at the end of one handle.
+     * a clamp adds a third part at the end of one handle. The second handle
+     * is 60-80 % as long as the first, as a pair of scissors has a small and
+     * a large ring: two congruent parts that cross at one pivot fit the
+     * second pose just as well swapped, so no reading of the pixels could
+     * tell which is which.
      */
     static ArticulatedModel tool(Random rng) {
         int kind = rng.nextInt(3);
@@ -111,8 +115,9 @@ public final class ObjectFamilies {
         double jaw = 40 + 50 * rng.nextDouble(), handle = 60 + 60 * rng.nextDouble();
         double width = kind == 1 ? 8 + 6 * rng.nextDouble() : 12 + 10 * rng.nextDouble();
         int root = b.root("first", toolPart(kind, rng, jaw, handle, width));
+        double shorter = (0.6 + 0.2 * rng.nextDouble()) * handle;
         int second = b.child("second", root, 0, 0, 12 + 20 * rng.nextDouble(), 0.4 * width,
-                toolPart(kind, rng, jaw, handle, width));
+                toolPart(kind, rng, jaw, shorter, width));
         b.limits(second, -JOINT_RANGE, JOINT_RANGE);
         if (kind == 2) {
             double len = 30 + 30 * rng.nextDouble();

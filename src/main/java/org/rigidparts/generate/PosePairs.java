@@ -1,12 +1,14 @@
 package org.rigidparts.generate;
 
 import java.util.Random;
+import org.rigidparts.core.RigidTransform;
 
 /**
  * Pose pairs of a model for the split benchmark: every moving joint turns
  * by 10 degrees up to the tier's most, some joints keep their angle, the
  * whole turns and shifts as the tier allows, and a pair is drawn again while
  * some true part shows too little of its hull (overlap may hide some).
+ * {@link #leastRelativeMotion} tells whether two true parts moved apart at all.
  */
 final class PosePairs {
     private PosePairs() {
@@ -78,6 +80,62 @@ final class PosePairs {
             }
         }
         return true;
+    }
+
+    /**
+     * How far apart the true parts moved, in the model's units: for each true
+     * label the mean, over its pose-1 hull pixels, of the distance between
+     * where its own motion and another label's motion take them, least over
+     * the other labels; the least over all labels (infinity for one label).
+     * Two legs on one hinge that turn by nearly the same angle score near 0:
+     * to two poses they are one rigid body, whatever the model says.
+     */
+    static double leastRelativeMotion(ArticulatedModel model, Pose[] pair, int[] labels) {
+        int n = model.partCount(), count = 0;
+        for (int l : labels) {
+            count = Math.max(count, l);
+        }
+        if (count < 2) {
+            return Double.POSITIVE_INFINITY;
+        }
+        int side = 2 * (int) Math.ceil(RandomModels.reach(model)) + 8, c = side / 2;
+        Pose centred = new Pose(c, c, pair[0].rootDegrees, pair[0].jointDegrees);
+        double[][] f1 = centred.partFrames(model), f2 = pair[1].partFrames(model);
+        RigidTransform[] motion = new RigidTransform[count + 1];
+        for (int i = 0; i < n; i++) {
+            motion[labels[i]] = frame(f2[i]).after(frame(f1[i]).inverse());
+        }
+        int[] owner = new HullRenderer(side, side).paint(model, centred);
+        double[][] apart = new double[count + 1][count + 1];
+        int[] points = new int[count + 1];
+        for (int y = 1; y < side - 1; y++) {
+            for (int x = 1; x < side - 1; x++) {
+                int i = y * side + x, o = owner[i];
+                if (o == 0 || (owner[i - 1] != 0 && owner[i + 1] != 0 && owner[i - side] != 0
+                        && owner[i + side] != 0)) {
+                    continue;
+                }
+                int k = labels[o - 1];
+                points[k]++;
+                double mx = motion[k].applyX(x, y), my = motion[k].applyY(x, y);
+                for (int j = 1; j <= count; j++) {
+                    apart[k][j] += Math.hypot(motion[j].applyX(x, y) - mx, motion[j].applyY(x, y) - my);
+                }
+            }
+        }
+        double least = Double.POSITIVE_INFINITY;
+        for (int k = 1; k <= count; k++) {
+            for (int j = 1; j <= count && points[k] > 0; j++) {
+                if (j != k) {
+                    least = Math.min(least, apart[k][j] / points[k]);
+                }
+            }
+        }
+        return least;
+    }
+
+    private static RigidTransform frame(double[] f) {
+        return new RigidTransform(f[4], f[2], f[3]);
     }
 
     /** Hull pixels per true label (index = label). */

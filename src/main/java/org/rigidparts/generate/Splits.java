@@ -71,6 +71,15 @@ public final class Splits {
     static final double MIN_JOINT_CHANGE = 10;
     /** Share of joints that keep their angle: then two parts are one to two poses. */
     static final double STILL_SHARE = 0.1;
+    /**
+     * Pose and size are drawn again while some true part moves less than this,
+     * px, from another part's motion ({@link PosePairs#leastRelativeMotion}).
+     * A hull pixel lies up to half a diagonal (0.71 px) from the true outline
+     * in each pose, so two poses' rounding alone moves a point up to 1.41 px:
+     * a part that moves less from its neighbour's motion is one body with it
+     * to anything that reads the pixels.
+     */
+    static final double MIN_RELATIVE_MOTION = 2;
     /** A pose is drawn again while a true part shows less than this share of the hull it shows at rest. */
     static final double MIN_VISIBLE = 0.4;
     static final int TRIES = 200;
@@ -121,9 +130,9 @@ public final class Splits {
         Random rng = new Random(seed);
         ArticulatedModel unit = ObjectFamilies.draw(family, rng);
         boolean[] still = new boolean[unit.partCount()];
-        Pose[] pair = PosePairs.draw(unit, tier, rng, still);
-        double size = MIN_SIZE * Math.pow(MAX_SIZE / MIN_SIZE, rng.nextDouble());
-        double scale = size / PosePairs.restExtent(unit);
+        double[] size = new double[1];
+        Pose[] pair = drawApart(unit, tier, rng, still, size);
+        double scale = size[0] / PosePairs.restExtent(unit);
         ArticulatedModel model = unit.scaled(scale);
         Pose p1 = scaled(pair[0], scale), p2 = scaled(pair[1], scale);
         // the twin draws its dense style too, so that the rest of the seed's numbers stay the same
@@ -137,9 +146,26 @@ public final class Splits {
         String name = String.format(Locale.ROOT, "%s-%03d-%s-%s-%s", split.label(), index, family.label(), tier.label(),
                 sampling.name().toLowerCase(Locale.ROOT)) + (style.isPlain() ? "" : "-" + style.label());
         String what = String.format(Locale.ROOT, "%s (%s, %d parts, %d of them one with their parent), %s, %.0f px, "
-                + "%s, %s", family.label(), model.name(), model.partCount(), stillCount, tier.label(), size,
+                + "%s, %s", family.label(), model.name(), model.partCount(), stillCount, tier.label(), size[0],
                 sampling.name().toLowerCase(Locale.ROOT), style.label());
         return new CaseSpec(name, what, model, p1, p2, sampling, tier.specks, seed, style, labels);
+    }
+
+    /**
+     * A pose pair and, in {@code size[0]}, the object's size in px, drawn
+     * again while two true parts move less than {@link #MIN_RELATIVE_MOTION}
+     * apart at that size; after {@link #TRIES} draws the last is kept.
+     */
+    static Pose[] drawApart(ArticulatedModel unit, Tier tier, Random rng, boolean[] still, double[] size) {
+        double extent = PosePairs.restExtent(unit);
+        Pose[] pair;
+        int tries = 0;
+        do {
+            pair = PosePairs.draw(unit, tier, rng, still);
+            size[0] = MIN_SIZE * Math.pow(MAX_SIZE / MIN_SIZE, rng.nextDouble());
+        } while (PosePairs.leastRelativeMotion(unit, pair, trueLabels(unit, still)) * size[0] / extent
+                < MIN_RELATIVE_MOTION && ++tries < TRIES);
+        return pair;
     }
 
     private static Pose scaled(Pose p, double s) {

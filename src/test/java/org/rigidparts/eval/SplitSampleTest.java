@@ -31,10 +31,11 @@ class SplitSampleTest {
         return idx;
     }
 
-    /** Measured with evaluate on the files of the test split: 19 of the 30 right, mean accuracy 0.8286
-     * (17 and 0.7823 before thick pens were read on their centre lines, Centreline). */
+    /** Measured with evaluate on the files of the test split: 19 of the 30 right, mean accuracy 0.8361
+     * (0.8286 before the generator drew tools with handles of two lengths and redrew parts that move
+     * alike, Splits.MIN_RELATIVE_MOTION). */
     static final int RIGHT_FLOOR = 19;
-    static final double ACCURACY_FLOOR = 0.828;
+    static final double ACCURACY_FLOOR = 0.836;
 
     @Test
     void theDefaultFeatureMethodOnThirtyPairsOfTheTestSplit() throws Exception {

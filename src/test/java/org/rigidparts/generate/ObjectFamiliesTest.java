@@ -34,16 +34,22 @@ class ObjectFamiliesTest {
             assertEquals(0, second.parent);
             assertEquals(0, second.jointX, 0);
             assertEquals(0, second.jointY, 0);
-            // each part reaches well beyond its pivot on both sides: a jaw and a handle
+            // each part reaches well beyond its pivot on both sides: a jaw and a handle, the second handle
+            // shorter, so that the two parts are told apart
+            double[][] reach = new double[2][2];
             for (int i = 0; i < 2; i++) {
                 Polygon p = (Polygon) m.parts().get(i).shapes.get(0);
-                double min = 0, max = 0;
                 for (int c = 0; c < p.corners(); c++) {
-                    min = Math.min(min, p.corner(c)[0]);
-                    max = Math.max(max, p.corner(c)[0]);
+                    reach[i][0] = Math.min(reach[i][0], p.corner(c)[0]);
+                    reach[i][1] = Math.max(reach[i][1], p.corner(c)[0]);
                 }
-                assertTrue(min < -50 && max > 35, m.name() + " part " + i + ": " + min + " to " + max);
+                assertTrue(reach[i][0] < -30 && reach[i][1] > 35, m.name() + " part " + i + ": " + reach[i][0]
+                        + " to " + reach[i][1]);
             }
+            assertTrue(reach[0][0] < -50, m.name());
+            double ratio = reach[1][0] / reach[0][0];
+            assertTrue(ratio >= 0.6 - 1e-9 && ratio <= 0.8 + 1e-9, m.name() + ": handles " + ratio);
+            assertEquals(reach[0][1], reach[1][1], 1e-9, m.name() + ": jaws");
         }
     }
 

@@ -95,6 +95,45 @@ class SplitsTest {
     }
 
     @Test
+    void twoLegsOnOneHingeThatTurnAlikeAreOnePartToTwoPoses() {
+        ArticulatedModel.Builder b = new ArticulatedModel.Builder("two legs");
+        int root = b.root("body", new Ellipse(30, 0, 32, 10, 0));
+        b.child("leg a", root, 60, 0, 0, 6, new Ellipse(30, 0, 32, 8, 0));
+        b.child("leg b", root, 60, 0, 40, 6, new Ellipse(30, 0, 32, 8, 0));
+        ArticulatedModel m = b.build();
+        int[] labels = {1, 2, 3};
+        Pose rest = new Pose(0, 0, 0, 0, 0, 0);
+        double alike = PosePairs.leastRelativeMotion(m, new Pose[] {rest, new Pose(0, 0, 0, 0, 15, 15)}, labels);
+        assertEquals(0, alike, 1e-9);
+        double apart = PosePairs.leastRelativeMotion(m, new Pose[] {rest, new Pose(0, 0, 0, 0, 15, 30)}, labels);
+        // turning by 15 degrees about the joint moves a point r from it by 2 sin(7.5 deg) r, and no outline
+        // pixel of these parts lies more than 64 units from the joint
+        assertTrue(apart > 2 && apart < 2 * Math.sin(Math.toRadians(7.5)) * 64, "" + apart);
+        // the pose-2 root's place and angle move every part alike
+        double moved = PosePairs.leastRelativeMotion(m, new Pose[] {rest, new Pose(40, -25, 70, 0, 15, 30)}, labels);
+        assertEquals(apart, moved, 1e-9);
+        assertEquals(Double.POSITIVE_INFINITY, PosePairs.leastRelativeMotion(m,
+                new Pose[] {rest, new Pose(0, 0, 0, 0, 15, 30)}, new int[] {1, 1, 1}), 0);
+    }
+
+    @Test
+    void everyDrawnPairMovesItsTruePartsAtLeastTwoPixelsApart() {
+        Random rng = new Random(5);
+        int kept = 0;
+        for (int k = 0; k < 30; k++) {
+            ArticulatedModel m = ObjectFamilies.draw(ObjectFamilies.Family.values()[k % 8], rng);
+            boolean[] still = new boolean[m.partCount()];
+            double[] size = new double[1];
+            Pose[] pair = Splits.drawApart(m, Splits.Tier.EASY, rng, still, size);
+            double apart = PosePairs.leastRelativeMotion(m, pair, Splits.trueLabels(m, still)) * size[0]
+                    / PosePairs.restExtent(m);
+            kept += apart >= Splits.MIN_RELATIVE_MOTION ? 1 : 0;
+        }
+        // only a pair that no draw could separate keeps its last draw
+        assertEquals(30, kept);
+    }
+
+    @Test
     void objectsSpanOneHundredToTwoThousandPixels() {
         double smallest = Double.POSITIVE_INFINITY, largest = 0;
         for (int i = 0; i < 48; i++) {

@@ -22,13 +22,13 @@ import org.rigidparts.generate.GeneratedCase;
 import org.rigidparts.generate.Splits;
 
 /**
- * Pair 51 of the tune split: a chain of three rods, sparsely sampled. The
- * greedy first choice leads the search to two parts (accuracy 0.74, as
- * measured before the restarts); a start with one of its picks barred finds
- * all three at a lower energy.
+ * Pair 39 of the tune split: a legged body of eight true parts, traced with
+ * gaps. The greedy first choice leads the search to seven motions, one leg
+ * short; a start with one of its picks barred finds all eight parts at a
+ * lower energy (accuracy 0.961).
  */
 class RestartedSelectionTest {
-    private final GeneratedCase pair = CaseGenerator.generate(Splits.spec(Splits.Split.TUNE, 51));
+    private final GeneratedCase pair = CaseGenerator.generate(Splits.spec(Splits.Split.TUNE, 39));
     private final PointSet p1 = pair.pose(1).points();
     private final PointSet p2 = pair.pose(2).points();
     private final SegmentationOptions options = SegmentationOptions.defaults();
@@ -40,16 +40,16 @@ class RestartedSelectionTest {
         MotionSelection.Result one = run(model, single);
         MotionSelection.Result best = run(model, null);
         double e1 = single.energyOf(one.labels, motions(one)), e2 = single.energyOf(best.labels, motions(best));
-        assertEquals(2, used(one), "the first start alone keeps two motions");
-        assertEquals(3, used(best), "the restarts keep three");
+        assertEquals(7, used(one), "the first start alone keeps seven motions");
+        assertEquals(8, used(best), "the restarts keep eight");
         assertTrue(e2 < e1, "the restarts' answer costs less: " + e2 + " against " + e1);
     }
 
     @Test
-    void theMethodFindsTheThreeRods() {
+    void theMethodFindsAllEightParts() {
         GroundTruth truth = pair.truth();
         Score s = Benchmark.score(pair.spec().name(), p1, p2, truth, Method.ENERGY, options);
-        assertEquals(3, s.predictedParts());
+        assertEquals(8, s.predictedParts());
         assertTrue(s.accuracy() >= 0.95, "accuracy " + s.accuracy());
     }
 
