@@ -52,28 +52,13 @@ public final class GeneratedCase {
         return new GroundTruth(t[0], t[1], trueJoints(), trueMotions());
     }
 
-    /** A part frame {cos, sin, x, y, angle} as the motion from part coordinates to the canvas. */
-    private static RigidTransform frame(double[] f) {
-        return new RigidTransform(f[4], f[2], f[3]);
-    }
-
     /**
      * The exact motion, pose 1 to pose 2, of each true part (index: its
      * label; 0 unused): the frame of one of its model parts in pose 2 after
      * the inverse of that frame in pose 1.
      */
     public RigidTransform[] trueMotions() {
-        double[][] f1 = placed1.partFrames(spec.model), f2 = placed2.partFrames(spec.model);
-        int labels = 0;
-        for (int i = 0; i < f1.length; i++) {
-            labels = Math.max(labels, spec.trueLabel(i));
-        }
-        RigidTransform[] out = new RigidTransform[labels + 1];
-        out[0] = RigidTransform.IDENTITY;
-        for (int i = f1.length - 1; i >= 0; i--) {
-            out[spec.trueLabel(i)] = frame(f2[i]).after(frame(f1[i]).inverse());
-        }
-        return out;
+        return placed1.motionsTo(placed2, spec.model, spec::trueLabel);
     }
 
     /**

@@ -91,7 +91,7 @@ final class PosePairs {
      * to two poses they are one rigid body, whatever the model says.
      */
     static double leastRelativeMotion(ArticulatedModel model, Pose[] pair, int[] labels) {
-        int n = model.partCount(), count = 0;
+        int count = 0;
         for (int l : labels) {
             count = Math.max(count, l);
         }
@@ -100,22 +100,17 @@ final class PosePairs {
         }
         int side = 2 * (int) Math.ceil(RandomModels.reach(model)) + 8, c = side / 2;
         Pose centred = new Pose(c, c, pair[0].rootDegrees, pair[0].jointDegrees);
-        double[][] f1 = centred.partFrames(model), f2 = pair[1].partFrames(model);
-        RigidTransform[] motion = new RigidTransform[count + 1];
-        for (int i = 0; i < n; i++) {
-            motion[labels[i]] = frame(f2[i]).after(frame(f1[i]).inverse());
-        }
+        RigidTransform[] motion = centred.motionsTo(pair[1], model, i -> labels[i]);
         int[] owner = new HullRenderer(side, side).paint(model, centred);
         double[][] apart = new double[count + 1][count + 1];
         int[] points = new int[count + 1];
         for (int y = 1; y < side - 1; y++) {
             for (int x = 1; x < side - 1; x++) {
-                int i = y * side + x, o = owner[i];
-                if (o == 0 || (owner[i - 1] != 0 && owner[i + 1] != 0 && owner[i - side] != 0
-                        && owner[i + side] != 0)) {
+                int i = y * side + x;
+                if (!onHull(owner, i, side)) {
                     continue;
                 }
-                int k = labels[o - 1];
+                int k = labels[owner[i] - 1];
                 points[k]++;
                 double mx = motion[k].applyX(x, y), my = motion[k].applyY(x, y);
                 for (int j = 1; j <= count; j++) {
@@ -134,10 +129,6 @@ final class PosePairs {
         return least;
     }
 
-    private static RigidTransform frame(double[] f) {
-        return new RigidTransform(f[4], f[2], f[3]);
-    }
-
     /** Hull pixels per true label (index = label). */
     private static int[] hull(int[] owner, int side, int[] labels) {
         int max = 0;
@@ -147,14 +138,19 @@ final class PosePairs {
         int[] count = new int[max + 1];
         for (int y = 1; y < side - 1; y++) {
             for (int x = 1; x < side - 1; x++) {
-                int i = y * side + x, o = owner[i];
-                if (o != 0 && (owner[i - 1] == 0 || owner[i + 1] == 0 || owner[i - side] == 0
-                        || owner[i + side] == 0)) {
-                    count[labels[o - 1]]++;
+                int i = y * side + x;
+                if (onHull(owner, i, side)) {
+                    count[labels[owner[i] - 1]]++;
                 }
             }
         }
         return count;
+    }
+
+    /** Whether pixel i (not on the canvas's border) is painted and has an unpainted 4-neighbour. */
+    private static boolean onHull(int[] owner, int i, int side) {
+        return owner[i] != 0 && (owner[i - 1] == 0 || owner[i + 1] == 0 || owner[i - side] == 0
+                || owner[i + side] == 0);
     }
 
     /** The longer side of the model's bounding box at rest, in its own units. */

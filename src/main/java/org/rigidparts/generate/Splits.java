@@ -130,9 +130,10 @@ public final class Splits {
         Random rng = new Random(seed);
         ArticulatedModel unit = ObjectFamilies.draw(family, rng);
         boolean[] still = new boolean[unit.partCount()];
+        double extent = PosePairs.restExtent(unit);
         double[] size = new double[1];
-        Pose[] pair = drawApart(unit, tier, rng, still, size);
-        double scale = size[0] / PosePairs.restExtent(unit);
+        Pose[] pair = drawApart(unit, extent, tier, rng, still, size);
+        double scale = size[0] / extent;
         ArticulatedModel model = unit.scaled(scale);
         Pose p1 = scaled(pair[0], scale), p2 = scaled(pair[1], scale);
         // the twin draws its dense style too, so that the rest of the seed's numbers stay the same
@@ -154,10 +155,11 @@ public final class Splits {
     /**
      * A pose pair and, in {@code size[0]}, the object's size in px, drawn
      * again while two true parts move less than {@link #MIN_RELATIVE_MOTION}
-     * apart at that size; after {@link #TRIES} draws the last is kept.
+     * apart at that size ({@code extent}: the unit model's at rest, {@link
+     * PosePairs#restExtent}); after {@link #TRIES} draws the last is kept.
      */
-    static Pose[] drawApart(ArticulatedModel unit, Tier tier, Random rng, boolean[] still, double[] size) {
-        double extent = PosePairs.restExtent(unit);
+    static Pose[] drawApart(ArticulatedModel unit, double extent, Tier tier, Random rng, boolean[] still,
+            double[] size) {
         Pose[] pair;
         int tries = 0;
         do {

@@ -124,9 +124,9 @@ class SplitsTest {
             ArticulatedModel m = ObjectFamilies.draw(ObjectFamilies.Family.values()[k % 8], rng);
             boolean[] still = new boolean[m.partCount()];
             double[] size = new double[1];
-            Pose[] pair = Splits.drawApart(m, Splits.Tier.EASY, rng, still, size);
-            double apart = PosePairs.leastRelativeMotion(m, pair, Splits.trueLabels(m, still)) * size[0]
-                    / PosePairs.restExtent(m);
+            double extent = PosePairs.restExtent(m);
+            Pose[] pair = Splits.drawApart(m, extent, Splits.Tier.EASY, rng, still, size);
+            double apart = PosePairs.leastRelativeMotion(m, pair, Splits.trueLabels(m, still)) * size[0] / extent;
             kept += apart >= Splits.MIN_RELATIVE_MOTION ? 1 : 0;
         }
         // only a pair that no draw could separate keeps its last draw
