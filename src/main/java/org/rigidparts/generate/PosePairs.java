@@ -25,8 +25,7 @@ final class PosePairs {
             still[i] = rng.nextDouble() < Splits.STILL_SHARE;
         }
         int[] labels = Splits.trueLabels(model, still);
-        double reach = RandomModels.reach(model);
-        int side = 2 * (int) Math.ceil(reach) + 8, c = side / 2;
+        int side = canvasSide(model), c = side / 2;
         HullRenderer renderer = new HullRenderer(side, side);
         int[] rest = hull(renderer.paint(model, new Pose(c, c, 0)), side, labels);
         double extent = restExtent(model);
@@ -91,16 +90,13 @@ final class PosePairs {
      * to two poses they are one rigid body, whatever the model says.
      */
     static double leastRelativeMotion(ArticulatedModel model, Pose[] pair, int[] labels) {
-        int count = 0;
-        for (int l : labels) {
-            count = Math.max(count, l);
-        }
+        int side = canvasSide(model), c = side / 2;
+        Pose centred = new Pose(c, c, pair[0].rootDegrees, pair[0].jointDegrees);
+        RigidTransform[] motion = centred.motionsTo(pair[1], model, i -> labels[i]);
+        int count = motion.length - 1;
         if (count < 2) {
             return Double.POSITIVE_INFINITY;
         }
-        int side = 2 * (int) Math.ceil(RandomModels.reach(model)) + 8, c = side / 2;
-        Pose centred = new Pose(c, c, pair[0].rootDegrees, pair[0].jointDegrees);
-        RigidTransform[] motion = centred.motionsTo(pair[1], model, i -> labels[i]);
         int[] owner = new HullRenderer(side, side).paint(model, centred);
         double[][] apart = new double[count + 1][count + 1];
         int[] points = new int[count + 1];
@@ -153,10 +149,14 @@ final class PosePairs {
                 || owner[i + side] == 0);
     }
 
+    /** The side of a square canvas that holds the model in any pose with its root at the centre. */
+    private static int canvasSide(ArticulatedModel model) {
+        return 2 * (int) Math.ceil(RandomModels.reach(model)) + 8;
+    }
+
     /** The longer side of the model's bounding box at rest, in its own units. */
     static double restExtent(ArticulatedModel model) {
-        double reach = RandomModels.reach(model);
-        int side = 2 * (int) Math.ceil(reach) + 8, c = side / 2;
+        int side = canvasSide(model), c = side / 2;
         int[] owner = new HullRenderer(side, side).paint(model, new Pose(c, c, 0));
         int[] box = CaseGenerator.paintedBox(owner, side);
         return box == null ? 1 : Math.max(box[2] - box[0], box[3] - box[1]) + 1;
