@@ -3,53 +3,78 @@ package org.rigidparts.select;
 import java.util.Arrays;
 
 /**
- * Maximum flow, hence minimum s-t cut, by Dinic's blocking flows on arrays.
- * Made for the binary graphs of an expansion move: one node per point, two
- * arcs per neighbour pair, a terminal arc per node. Capacities are doubles;
- * an arc with less than {@link #EPS} left counts as saturated.
+ * Maximum flow, hence minimum s-t cut, by growing two search trees, one from
+ * the source and one from the sink, and reusing them from one augmenting
+ * path to the next (Boykov and Kolmogorov, PAMI 2004). Made for the binary
+ * graphs of an expansion move: one node per point, two arcs per neighbour
+ * pair, a terminal capacity per node. On such graphs, chains along a hull,
+ * the trees save the breadth-first search over the whole graph that every
+ * phase of a level-graph method would repeat. The source side it reports is
+ * the source's tree at the end: the nodes the source still reaches through
+ * unsaturated arcs, the smallest minimum cut, which is the same for every
+ * maximum flow. Capacities are doubles; an arc with at most {@link #EPS}
+ * left counts as saturated.
  */
 final class MaxFlow {
     static final double EPS = 1e-9;
 
+    private static final byte FREE = 0;
+    private static final byte SOURCE_TREE = 1;
+    private static final byte SINK_TREE = 2;
+    /** Parent marks: a tree's root hangs off its terminal; an orphan has lost its parent. */
+    private static final int TERMINAL = -2;
+    private static final int ORPHAN = -3;
+    private static final int NONE = -1;
+
     private final int nodes;
-    private final int source;
-    private final int sink;
     private int[] head;
     private int[] next;
     private int[] to;
     private double[] cap;
     private int arcs;
-    private final int[] level;
-    private final int[] cursor;
-    private final int[] queue;
-    /** The arcs of the path being followed: a path visits each level once. */
-    private final int[] pathArcs;
+    /** Residual terminal capacity: from the source when positive, to the sink when negative. */
+    private final double[] terminal;
+    private double flow;
 
-    /** A graph of {@code n} inner nodes 0..n-1, plus a source and a sink. */
+    private final byte[] tree;
+    /** The arc joining a node to its parent (parent to node in the source tree, node to parent in the sink tree). */
+    private final int[] parentArc;
+    /** When a node's path to its terminal was last confirmed, and its length then. */
+    private final int[] stamp;
+    private final int[] depth;
+    private int time;
+    private final int[] active;
+    private final boolean[] queued;
+    private int activeHead;
+    private int activeTail;
+    private int activeCount;
+    private final int[] orphans;
+    private int orphanCount;
+
+    /** A graph of {@code n} nodes 0..n-1, plus a source and a sink. */
     MaxFlow(int n, int expectedPairs) {
-        nodes = n + 2;
-        source = n;
-        sink = n + 1;
-        head = new int[nodes];
+        nodes = n;
+        head = new int[n];
         Arrays.fill(head, -1);
-        int capacity = Math.max(16, 2 * expectedPairs + 2 * n);
+        int capacity = Math.max(16, 2 * expectedPairs);
         next = new int[capacity];
         to = new int[capacity];
         cap = new double[capacity];
-        level = new int[nodes];
-        cursor = new int[nodes];
-        queue = new int[nodes];
-        pathArcs = new int[nodes];
+        terminal = new double[n];
+        tree = new byte[n];
+        parentArc = new int[n];
+        stamp = new int[n];
+        depth = new int[n];
+        active = new int[n];
+        queued = new boolean[n];
+        orphans = new int[n];
     }
 
     /** Capacity {@code toSink} is paid when node i ends on the source side, {@code fromSource} on the sink side. */
     void terminal(int i, double fromSource, double toSink) {
-        if (fromSource > 0) {
-            arcPair(source, i, fromSource, 0);
-        }
-        if (toSink > 0) {
-            arcPair(i, sink, toSink, 0);
-        }
+        // what both terminal arcs carry at once is flow whatever the cut
+        flow += Math.min(fromSource, toSink);
+        terminal[i] += fromSource - toSink;
     }
 
     /** Capacity {@code ab} is paid when a ends on the source side and b on the sink side; {@code ba} the other way. */
@@ -78,82 +103,219 @@ final class MaxFlow {
 
     /** Runs to the maximum flow and returns its value. */
     double solve() {
-        double flow = 0;
-        while (levels()) {
-            System.arraycopy(head, 0, cursor, 0, nodes);
-            double pushed;
-            while ((pushed = push(source, Double.POSITIVE_INFINITY)) > EPS) {
-                flow += pushed;
+        for (int v = 0; v < nodes; v++) {
+            parentArc[v] = NONE;
+            if (terminal[v] > EPS || terminal[v] < -EPS) {
+                tree[v] = terminal[v] > 0 ? SOURCE_TREE : SINK_TREE;
+                parentArc[v] = TERMINAL;
+                depth[v] = 1;
+                activate(v);
             }
         }
-        return flow;
+        while (true) {
+            int bridge = grow();
+            if (bridge < 0) {
+                return flow;
+            }
+            time++;
+            augment(bridge);
+            adopt();
+        }
     }
 
-    /** After {@link #solve}: whether inner node i ends on the source side of the minimum cut. */
+    /** After {@link #solve}: whether node i ends on the source side of the minimum cut. */
     boolean sourceSide(int i) {
-        return level[i] >= 0;
+        return tree[i] == SOURCE_TREE;
     }
 
-    /** Breadth-first levels from the source over unsaturated arcs; whether the sink is reached. */
-    private boolean levels() {
-        Arrays.fill(level, -1);
-        int qh = 0, qt = 0;
-        queue[qt++] = source;
-        level[source] = 0;
-        while (qh < qt) {
-            int u = queue[qh++];
-            if (level[sink] >= 0 && level[u] >= level[sink]) {
-                // nodes at the sink's depth or deeper lie on no shortest path to it
-                break;
-            }
-            for (int a = head[u]; a >= 0; a = next[a]) {
-                int v = to[a];
-                if (level[v] < 0 && cap[a] > EPS) {
-                    level[v] = level[u] + 1;
-                    queue[qt++] = v;
-                }
-            }
+    private void activate(int v) {
+        if (!queued[v]) {
+            queued[v] = true;
+            active[activeTail] = v;
+            activeTail = activeTail + 1 == nodes ? 0 : activeTail + 1;
+            activeCount++;
         }
-        return level[sink] >= 0;
     }
 
     /**
-     * One augmenting path of the level graph, found depth-first without
-     * recursion, so that long chains of hull points cannot overflow the stack.
+     * Grows the trees from their active nodes until an arc joins them;
+     * returns that arc, oriented from the source tree to the sink tree, or
+     * -1 when no active node is left and the flow is maximal.
      */
-    private double push(int start, double limit) {
-        int[] path = pathArcs;
-        int depth = 0, u = start;
-        while (true) {
-            if (u == sink) {
-                double f = limit;
-                for (int k = 0; k < depth; k++) {
-                    f = Math.min(f, cap[path[k]]);
+    private int grow() {
+        while (activeCount > 0) {
+            int v = active[activeHead];
+            if (tree[v] != FREE) {
+                boolean fromSource = tree[v] == SOURCE_TREE;
+                for (int a = head[v]; a >= 0; a = next[a]) {
+                    // residual towards the sink: v to u in the source tree, u to v in the sink tree
+                    if ((fromSource ? cap[a] : cap[a ^ 1]) <= EPS) {
+                        continue;
+                    }
+                    int u = to[a];
+                    if (tree[u] == FREE) {
+                        tree[u] = tree[v];
+                        parentArc[u] = fromSource ? a : a ^ 1;
+                        stamp[u] = stamp[v];
+                        depth[u] = depth[v] + 1;
+                        activate(u);
+                    } else if (tree[u] != tree[v]) {
+                        // v stays active: its other arcs may still grow the tree
+                        return fromSource ? a : a ^ 1;
+                    }
                 }
-                for (int k = 0; k < depth; k++) {
-                    cap[path[k]] -= f;
-                    cap[path[k] ^ 1] += f;
-                }
-                return f;
             }
-            int a = cursor[u];
-            while (a >= 0 && (cap[a] <= EPS || level[to[a]] != level[u] + 1)) {
-                a = next[a];
+            queued[v] = false;
+            activeHead = activeHead + 1 == nodes ? 0 : activeHead + 1;
+            activeCount--;
+        }
+        return -1;
+    }
+
+    /** Pushes the bottleneck along source, source tree, {@code bridge}, sink tree, sink; cut arcs make orphans. */
+    private void augment(int bridge) {
+        int s = to[bridge ^ 1], t = to[bridge];
+        double f = cap[bridge];
+        for (int v = s; parentArc[v] != TERMINAL; v = to[parentArc[v] ^ 1]) {
+            f = Math.min(f, cap[parentArc[v]]);
+        }
+        int sourceRoot = root(s);
+        f = Math.min(f, terminal[sourceRoot]);
+        for (int v = t; parentArc[v] != TERMINAL; v = to[parentArc[v]]) {
+            f = Math.min(f, cap[parentArc[v]]);
+        }
+        int sinkRoot = root(t);
+        f = Math.min(f, -terminal[sinkRoot]);
+        cap[bridge] -= f;
+        cap[bridge ^ 1] += f;
+        for (int v = s; parentArc[v] != TERMINAL; ) {
+            int a = parentArc[v], parent = to[a ^ 1];
+            cap[a] -= f;
+            cap[a ^ 1] += f;
+            if (cap[a] <= EPS) {
+                orphan(v);
             }
-            cursor[u] = a;
-            if (a >= 0) {
-                path[depth++] = a;
-                u = to[a];
-            } else {
-                if (depth == 0) {
-                    return 0;
+            v = parent;
+        }
+        terminal[sourceRoot] -= f;
+        if (terminal[sourceRoot] <= EPS) {
+            orphan(sourceRoot);
+        }
+        for (int v = t; parentArc[v] != TERMINAL; ) {
+            int a = parentArc[v], parent = to[a];
+            cap[a] -= f;
+            cap[a ^ 1] += f;
+            if (cap[a] <= EPS) {
+                orphan(v);
+            }
+            v = parent;
+        }
+        terminal[sinkRoot] += f;
+        if (terminal[sinkRoot] >= -EPS) {
+            orphan(sinkRoot);
+        }
+        flow += f;
+    }
+
+    /** The root of v's tree: the node hanging off the terminal. */
+    private int root(int v) {
+        boolean source = tree[v] == SOURCE_TREE;
+        while (parentArc[v] != TERMINAL) {
+            v = source ? to[parentArc[v] ^ 1] : to[parentArc[v]];
+        }
+        return v;
+    }
+
+    private void orphan(int v) {
+        parentArc[v] = ORPHAN;
+        orphans[orphanCount++] = v;
+    }
+
+    /** Finds each orphan a new parent in its own tree, or frees it and orphans its children. */
+    private void adopt() {
+        while (orphanCount > 0) {
+            int v = orphans[--orphanCount];
+            boolean source = tree[v] == SOURCE_TREE;
+            double own = terminal[v];
+            if (source ? own > EPS : own < -EPS) {
+                parentArc[v] = TERMINAL;
+                stamp[v] = time;
+                depth[v] = 1;
+                continue;
+            }
+            int best = NONE, bestDepth = Integer.MAX_VALUE;
+            for (int a = head[v]; a >= 0; a = next[a]) {
+                int u = to[a];
+                // u can be v's parent along the residual arc u to v (source tree) or v to u (sink tree)
+                int arc = source ? a ^ 1 : a;
+                if (tree[u] != tree[v] || cap[arc] <= EPS) {
+                    continue;
                 }
-                // a dead end: no later path passes u in this phase
-                level[u] = -2;
-                int back = path[--depth];
-                u = to[back ^ 1];
-                cursor[u] = next[cursor[u]];
+                int d = originDepth(u);
+                if (d >= 0 && d < bestDepth) {
+                    best = arc;
+                    bestDepth = d;
+                }
+            }
+            if (best != NONE) {
+                parentArc[v] = best;
+                stamp[v] = time;
+                depth[v] = bestDepth + 1;
+                continue;
+            }
+            tree[v] = FREE;
+            parentArc[v] = NONE;
+            for (int a = head[v]; a >= 0; a = next[a]) {
+                int u = to[a];
+                if (tree[u] != (source ? SOURCE_TREE : SINK_TREE)) {
+                    continue;
+                }
+                if (cap[source ? a ^ 1 : a] > EPS) {
+                    activate(u);
+                }
+                int pa = parentArc[u];
+                if (pa >= 0 && (source ? to[pa ^ 1] : to[pa]) == v) {
+                    orphan(u);
+                }
             }
         }
+    }
+
+    /**
+     * The length of u's path to its terminal, or -1 when it ends at an
+     * orphan; paths confirmed at this augmentation are marked so that the
+     * next walk stops on them.
+     */
+    private int originDepth(int u) {
+        boolean source = tree[u] == SOURCE_TREE;
+        int d = 0, v = u;
+        while (true) {
+            if (stamp[v] == time) {
+                d += depth[v];
+                break;
+            }
+            int pa = parentArc[v];
+            if (pa == TERMINAL) {
+                d += 1;
+                break;
+            }
+            if (pa < 0) {
+                return -1;
+            }
+            d++;
+            v = source ? to[pa ^ 1] : to[pa];
+        }
+        // mark the walk with its depths
+        int len = d;
+        for (v = u; stamp[v] != time; ) {
+            stamp[v] = time;
+            depth[v] = len--;
+            int pa = parentArc[v];
+            if (pa == TERMINAL) {
+                break;
+            }
+            v = source ? to[pa ^ 1] : to[pa];
+        }
+        return d;
     }
 }

@@ -59,6 +59,47 @@ class MaxFlowTest {
         }
     }
 
+    /**
+     * On long chains with shortcuts, as hulls give, the reported cut costs
+     * exactly the flow: since no flow exceeds any cut, both are optimal.
+     */
+    @Test
+    void onLongChainsTheReportedCutCostsTheFlow() {
+        Random rng = new Random(11);
+        for (int trial = 0; trial < 50; trial++) {
+            int n = 50 + rng.nextInt(400);
+            double[] fromSource = new double[n], toSink = new double[n];
+            java.util.List<double[]> edges = new java.util.ArrayList<>();
+            MaxFlow f = new MaxFlow(n, 3 * n);
+            for (int i = 0; i < n; i++) {
+                double d = rng.nextGaussian() * 4;
+                fromSource[i] = Math.max(0, d);
+                toSink[i] = Math.max(0, -d);
+                f.terminal(i, fromSource[i], toSink[i]);
+            }
+            for (int i = 0; i < n; i++) {
+                int[] others = {(i + 1) % n, (i + 2 + rng.nextInt(3)) % n};
+                for (int j : others) {
+                    double w = rng.nextDouble() * 2;
+                    edges.add(new double[] {i, j, w});
+                    edges.add(new double[] {j, i, w});
+                    f.edge(i, j, w, w);
+                }
+            }
+            double flow = f.solve();
+            double cut = 0;
+            for (int i = 0; i < n; i++) {
+                cut += f.sourceSide(i) ? toSink[i] : fromSource[i];
+            }
+            for (double[] e : edges) {
+                if (f.sourceSide((int) e[0]) && !f.sourceSide((int) e[1])) {
+                    cut += e[2];
+                }
+            }
+            assertEquals(cut, flow, 1e-7 * Math.max(1, flow), "trial " + trial);
+        }
+    }
+
     /** The cost of a cut whose source side is the set bits of mask. */
     private static double cut(int mask, double[] fromSource, double[] toSink, double[][] cap) {
         int n = fromSource.length;
