@@ -19,8 +19,9 @@ import org.rigidparts.core.RigidTransform;
  * joins the fragments of one part along a straight edge, whose motions
  * differ by noise), splits of a label's pieces a limb apart into parts of
  * their own ({@link SplitMove}; each piece beyond a label's first pays the
- * label cost, see {@link Pieces}), drops of motions that do not pay their
- * cost ({@link DropMove}), and the kinematic move; points that stay
+ * label cost, see {@link Pieces}), handbacks of a label's smaller pieces to
+ * other labels ({@link HandbackMove}), drops of motions that do not pay
+ * their cost ({@link DropMove}), and the kinematic move; points that stay
  * unexplained ask the proposer, and {@link JointProposals}, for more. Since the restricted costs change with
  * the labels, a round can raise the energy: the lowest state seen at the end
  * of a round is the result. Label 0 is the outlier.
@@ -122,6 +123,7 @@ final class MotionSelection {
             DropMove.unpaid(this);
             MergeMove.all(this);
             SplitMove.all(this);
+            HandbackMove.all(this);
             DropMove.unpaid(this);
             compact();
             double now = energy();
