@@ -41,18 +41,7 @@ final class DropMove {
                 if (l.label[i] != k) {
                     continue;
                 }
-                int bestLabel = 0;
-                double best = Double.POSITIVE_INFINITY;
-                for (int f = 0; f < m; f++) {
-                    if (f != k) {
-                        double c = l.cost(i, f) + l.smoothCost(i, f);
-                        if (c < best) {
-                            best = c;
-                            bestLabel = f;
-                        }
-                    }
-                }
-                l.label[i] = bestLabel;
+                l.label[i] = l.cheapestOtherThan(i, k);
             }
             if (tooSmall) {
                 kept = Double.NaN;

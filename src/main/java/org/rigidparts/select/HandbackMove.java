@@ -28,18 +28,7 @@ final class HandbackMove {
                 }
                 PottsLabelling l = s.labelling(s.wholes);
                 for (int i : pieces[q]) {
-                    int bestLabel = 0;
-                    double best = Double.POSITIVE_INFINITY;
-                    for (int g = 0; g < m; g++) {
-                        if (g != f) {
-                            double c = l.cost(i, g) + l.smoothCost(i, g);
-                            if (c < best) {
-                                best = c;
-                                bestLabel = g;
-                            }
-                        }
-                    }
-                    l.label[i] = bestLabel;
+                    l.label[i] = l.cheapestOtherThan(i, f);
                 }
                 double after = s.restrictedEnergy(l.label);
                 if (after < energy) {

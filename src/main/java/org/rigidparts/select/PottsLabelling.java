@@ -151,6 +151,26 @@ final class PottsLabelling {
         }
     }
 
+    /**
+     * The label other than {@code excluded} that node i would pay least
+     * for, its data cost plus its Potts cost against its neighbours' current
+     * labels; ties go to the lower label.
+     */
+    int cheapestOtherThan(int i, int excluded) {
+        int bestLabel = 0;
+        double best = Double.POSITIVE_INFINITY;
+        for (int g = 0; g < labels; g++) {
+            if (g != excluded) {
+                double c = cost(i, g) + smoothCost(i, g);
+                if (c < best) {
+                    best = c;
+                    bestLabel = g;
+                }
+            }
+        }
+        return bestLabel;
+    }
+
     /** The Potts cost node i pays with label k against its neighbours' current labels. */
     double smoothCost(int i, int k) {
         double s = 0;
