@@ -20,25 +20,29 @@ final class HandbackMove {
         boolean any = false;
         int m = s.motions.size() + 1;
         double energy = Double.NaN;
+        // the handed nodes choose against the whole hulls, as dropped ones do
+        PottsLabelling l = s.labelling(s.wholes);
         for (int f = 1; f < m; f++) {
-            int[][] pieces = s.pieces.pose1Pieces(s.labels, f);
+            int[][] pieces = s.pieces.pose1Pieces(l.label, f);
             for (int q = 1; q < pieces.length; q++) {
                 if (Double.isNaN(energy)) {
-                    energy = s.restrictedEnergy(s.labels);
+                    energy = s.restrictedEnergy(l.label);
                 }
-                PottsLabelling l = s.labelling(s.wholes);
+                int[] before = l.label.clone();
                 for (int i : pieces[q]) {
                     l.label[i] = l.cheapestOtherThan(i, f);
                 }
                 double after = s.restrictedEnergy(l.label);
                 if (after < energy) {
                     energy = after;
-                    s.labels = l.label;
                     any = true;
+                } else {
+                    System.arraycopy(before, 0, l.label, 0, l.nodes);
                 }
             }
         }
         if (any) {
+            s.labels = l.label;
             s.restrict();
         }
         return any;

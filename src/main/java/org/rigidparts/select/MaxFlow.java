@@ -176,15 +176,15 @@ final class MaxFlow {
     private void augment(int bridge) {
         int s = to[bridge ^ 1], t = to[bridge];
         double f = cap[bridge];
-        for (int v = s; parentArc[v] != TERMINAL; v = to[parentArc[v] ^ 1]) {
-            f = Math.min(f, cap[parentArc[v]]);
+        int sourceRoot = s;
+        for (; parentArc[sourceRoot] != TERMINAL; sourceRoot = to[parentArc[sourceRoot] ^ 1]) {
+            f = Math.min(f, cap[parentArc[sourceRoot]]);
         }
-        int sourceRoot = root(s);
         f = Math.min(f, terminal[sourceRoot]);
-        for (int v = t; parentArc[v] != TERMINAL; v = to[parentArc[v]]) {
-            f = Math.min(f, cap[parentArc[v]]);
+        int sinkRoot = t;
+        for (; parentArc[sinkRoot] != TERMINAL; sinkRoot = to[parentArc[sinkRoot]]) {
+            f = Math.min(f, cap[parentArc[sinkRoot]]);
         }
-        int sinkRoot = root(t);
         f = Math.min(f, -terminal[sinkRoot]);
         cap[bridge] -= f;
         cap[bridge ^ 1] += f;
@@ -215,15 +215,6 @@ final class MaxFlow {
             orphan(sinkRoot);
         }
         flow += f;
-    }
-
-    /** The root of v's tree: the node hanging off the terminal. */
-    private int root(int v) {
-        boolean source = tree[v] == SOURCE_TREE;
-        while (parentArc[v] != TERMINAL) {
-            v = source ? to[parentArc[v] ^ 1] : to[parentArc[v]];
-        }
-        return v;
     }
 
     private void orphan(int v) {
