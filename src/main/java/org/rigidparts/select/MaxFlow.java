@@ -177,38 +177,38 @@ final class MaxFlow {
         int s = to[bridge ^ 1], t = to[bridge];
         double f = cap[bridge];
         int sourceRoot = s;
-        for (; parentArc[sourceRoot] != TERMINAL; sourceRoot = to[parentArc[sourceRoot] ^ 1]) {
+        for (; parentArc[sourceRoot] != TERMINAL; sourceRoot = parent(sourceRoot, true)) {
             f = Math.min(f, cap[parentArc[sourceRoot]]);
         }
         f = Math.min(f, terminal[sourceRoot]);
         int sinkRoot = t;
-        for (; parentArc[sinkRoot] != TERMINAL; sinkRoot = to[parentArc[sinkRoot]]) {
+        for (; parentArc[sinkRoot] != TERMINAL; sinkRoot = parent(sinkRoot, false)) {
             f = Math.min(f, cap[parentArc[sinkRoot]]);
         }
         f = Math.min(f, -terminal[sinkRoot]);
         cap[bridge] -= f;
         cap[bridge ^ 1] += f;
         for (int v = s; parentArc[v] != TERMINAL; ) {
-            int a = parentArc[v], parent = to[a ^ 1];
+            int a = parentArc[v], up = parent(v, true);
             cap[a] -= f;
             cap[a ^ 1] += f;
             if (cap[a] <= EPS) {
                 orphan(v);
             }
-            v = parent;
+            v = up;
         }
         terminal[sourceRoot] -= f;
         if (terminal[sourceRoot] <= EPS) {
             orphan(sourceRoot);
         }
         for (int v = t; parentArc[v] != TERMINAL; ) {
-            int a = parentArc[v], parent = to[a];
+            int a = parentArc[v], up = parent(v, false);
             cap[a] -= f;
             cap[a ^ 1] += f;
             if (cap[a] <= EPS) {
                 orphan(v);
             }
-            v = parent;
+            v = up;
         }
         terminal[sinkRoot] += f;
         if (terminal[sinkRoot] >= -EPS) {
@@ -264,8 +264,7 @@ final class MaxFlow {
                 if (cap[source ? a ^ 1 : a] > EPS) {
                     activate(u);
                 }
-                int pa = parentArc[u];
-                if (pa >= 0 && (source ? to[pa ^ 1] : to[pa]) == v) {
+                if (parentArc[u] >= 0 && parent(u, source) == v) {
                     orphan(u);
                 }
             }
@@ -294,19 +293,28 @@ final class MaxFlow {
                 return -1;
             }
             d++;
-            v = source ? to[pa ^ 1] : to[pa];
+            v = parent(v, source);
         }
         // mark the walk with its depths
         int len = d;
         for (v = u; stamp[v] != time; ) {
             stamp[v] = time;
             depth[v] = len--;
-            int pa = parentArc[v];
-            if (pa == TERMINAL) {
+            if (parentArc[v] == TERMINAL) {
                 break;
             }
-            v = source ? to[pa ^ 1] : to[pa];
+            v = parent(v, source);
         }
         return d;
+    }
+
+    /**
+     * The parent of v (whose parent arc is an arc, not a mark) in the source
+     * tree, where the arc runs parent to v, or the sink tree, where it runs v
+     * to parent.
+     */
+    private int parent(int v, boolean sourceTree) {
+        int pa = parentArc[v];
+        return sourceTree ? to[pa ^ 1] : to[pa];
     }
 }
