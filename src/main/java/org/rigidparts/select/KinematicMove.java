@@ -11,7 +11,7 @@ import org.rigidparts.core.RigidTransform;
  * The kinematic move of {@link MotionSelection}: the parts form a tree by
  * pose-1 contact, rooted at the largest; a part whose motion breaks its joint
  * to its parent is given, with everything beyond it, the joint rotations
- * about their contacts (Kinematics.jointRotation); the points are labelled
+ * about their contacts (Kinematics.hingedMotion); the points are labelled
  * again by expansion, and the move is kept when the whole energy, the
  * kinematic term included, falls. It is what puts two alike limbs that
  * traded places back on their own sides. The labelling that trusts the
@@ -68,8 +68,8 @@ final class KinematicMove {
         for (int v : order) {
             int pv = parent[v];
             if (v != root && (broken[v] || changed[pv]) && contacts.touch(pv, v)) {
-                moved.set(v - 1, kin.jointRotation(IntList.indicesOf(labels1, v), moved.get(pv - 1),
-                        contacts.x(pv, v), contacts.y(pv, v)));
+                moved.set(v - 1, kin.hingedMotion(IntList.indicesOf(labels1, v), moved.get(pv - 1),
+                        pv, v, contacts));
                 changed[v] = true;
             }
         }

@@ -31,18 +31,25 @@ final class Kinematics {
         this.cost = cost;
     }
 
-    /** Where labels touch in pose 1: per pair (a * m + b, a < b) the number of edges and their mid-points' sums. */
+    /**
+     * Where labels touch in pose 1: per pair (a * m + b, a < b) the number of
+     * edges, their mid-points' sums, and the contact's two ends: the mid-point
+     * farthest from the mean, and the one farthest from that.
+     */
     static final class Contacts {
         final int m;
         final int[] count;
         final double[] sx;
         final double[] sy;
+        /** Per pair, the ends (x0, y0, x1, y1) at 4 * pair. */
+        final double[] ends;
 
         Contacts(int m) {
             this.m = m;
             count = new int[m * m];
             sx = new double[m * m];
             sy = new double[m * m];
+            ends = new double[4 * m * m];
         }
 
         double x(int a, int b) {
@@ -53,6 +60,11 @@ final class Kinematics {
         double y(int a, int b) {
             int k = Math.min(a, b) * m + Math.max(a, b);
             return sy[k] / count[k];
+        }
+
+        /** End 0 or 1 of the contact of a and b: its x at 2 * end, its y at 2 * end + 1. */
+        double end(int a, int b, int coordinate) {
+            return ends[4 * (Math.min(a, b) * m + Math.max(a, b)) + coordinate];
         }
 
         boolean touch(int a, int b) {
@@ -66,8 +78,10 @@ final class Kinematics {
         static Contacts of(NeighbourGraph graph, PointSet pose1, int[] labels, int m) {
             Contacts c = new Contacts(m);
             int n1 = pose1.size();
+            int[] pair = new int[graph.edges];
             for (int e = 0; e < graph.edges; e++) {
                 int p = graph.a[e], q = graph.b[e];
+                pair[e] = -1;
                 if (p >= n1 || q >= n1) {
                     continue;
                 }
@@ -76,9 +90,30 @@ final class Kinematics {
                     continue;
                 }
                 int k = Math.min(fa, fb) * m + Math.max(fa, fb);
+                pair[e] = k;
                 c.count[k]++;
                 c.sx[k] += 0.5 * (pose1.x(p) + pose1.x(q));
                 c.sy[k] += 0.5 * (pose1.y(p) + pose1.y(q));
+            }
+            double[] far = new double[m * m];
+            for (int pass = 0; pass < 2; pass++) {
+                java.util.Arrays.fill(far, -1);
+                for (int e = 0; e < graph.edges; e++) {
+                    int k = pair[e];
+                    if (k < 0) {
+                        continue;
+                    }
+                    double x = 0.5 * (pose1.x(graph.a[e]) + pose1.x(graph.b[e]));
+                    double y = 0.5 * (pose1.y(graph.a[e]) + pose1.y(graph.b[e]));
+                    double ox = pass == 0 ? c.sx[k] / c.count[k] : c.ends[4 * k];
+                    double oy = pass == 0 ? c.sy[k] / c.count[k] : c.ends[4 * k + 1];
+                    double d = Math.hypot(x - ox, y - oy);
+                    if (d > far[k]) {
+                        far[k] = d;
+                        c.ends[4 * k + 2 * pass] = x;
+                        c.ends[4 * k + 2 * pass + 1] = y;
+                    }
+                }
             }
             return c;
         }
@@ -118,6 +153,33 @@ final class Kinematics {
             }
         }
         return e;
+    }
+
+    /**
+     * The motion of a part (its pose-1 nodes) hinged to a parent where labels
+     * a and b touch in pose 1: the joint rotation about the contact's mean or
+     * either of its ends, whichever fits the part best, each refitted to the
+     * part. A limb that lies along its neighbour touches it over its whole
+     * length, with the hinge at one end; and the hull points at a joint lie a
+     * joint's radius from the pivot, so a turn about any of them misses by
+     * about that much until the refit mends it.
+     */
+    RigidTransform hingedMotion(int[] nodes1, RigidTransform parent, int a, int b, Contacts c) {
+        double[] px = {c.x(a, b), c.end(a, b, 0), c.end(a, b, 2)};
+        double[] py = {c.y(a, b), c.end(a, b, 1), c.end(a, b, 3)};
+        MotionEnergy.Target whole = data.wholeHulls();
+        RigidTransform best = null;
+        double lowest = Double.POSITIVE_INFINITY;
+        for (int i = 0; i < px.length; i++) {
+            RigidTransform turned = jointRotation(nodes1, parent, px[i], py[i]);
+            RigidTransform refitted = data.refit(nodes1, turned, whole);
+            double ct = data.cost(turned, nodes1, whole), cr = data.cost(refitted, nodes1, whole);
+            if (Math.min(ct, cr) < lowest) {
+                lowest = Math.min(ct, cr);
+                best = cr < ct ? refitted : turned;
+            }
+        }
+        return best;
     }
 
     /**

@@ -14,12 +14,10 @@ import org.rigidparts.imagej.CaseFiles;
 
 /**
  * The energy method on the 20 committed cases, with the default parameters.
- * It is still behind the feature method (docs/benchmarks.md), so this holds
- * what it measured, just under: all six chains and lamps right (true part
- * count, accuracy at least 0.90), 15 of 20 in all, mean accuracy 0.932.
- * The left-right symmetric puppet lets some limb chains take their mirror
- * twins' motions: 9 of its 14 poses are right since the search restarts
- * (6 before, docs/energy.md). Runs are deterministic.
+ * This holds what it measured, just under: all six chains and lamps right
+ * (true part count, accuracy at least 0.90), 18 of 20 in all, mean accuracy
+ * 0.983. The two it misses, puppet-near-traced and puppet-touch-traced, it
+ * misses with the true motions too (below). Runs are deterministic.
  */
 class EnergyRegressionTest {
     private static final String[] CASES = {"chain2-dense", "chain2-traced", "chain3-dense", "chain3-traced",
@@ -58,8 +56,8 @@ class EnergyRegressionTest {
         Tally t = new Tally(c -> Benchmark.score(c.name(), c.points(1), c.points(2), c.truth(), Method.ENERGY,
                 SegmentationOptions.defaults()));
         assertTrue(t.simpleRight >= 6, t.simpleRight + " of 6 chains and lamps right; wrong:" + t.wrong);
-        assertTrue(t.right >= 15, t.right + " of 20 right; wrong:" + t.wrong);
-        assertTrue(t.mean() >= 0.931, "mean accuracy " + t.mean());
+        assertTrue(t.right >= 18, t.right + " of 20 right; wrong:" + t.wrong);
+        assertTrue(t.mean() >= 0.982, "mean accuracy " + t.mean());
     }
 
     /**

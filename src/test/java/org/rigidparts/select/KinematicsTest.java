@@ -32,4 +32,58 @@ class KinematicsTest {
         assertEquals(30, t.angleDegrees(), 0.5);
         assertEquals(0, Kinematics.gap(RigidTransform.IDENTITY, t, TwoBars.JOINT_X, 0), 1e-6);
     }
+
+    /**
+     * A bar lying along its parent in pose 1, 2 px from it over x 100..200,
+     * hinged at its left end, turned by 60 degrees in pose 2: the contact's
+     * mean is mid-bar, and the turn about it misses; the hinged motion,
+     * tried at the contact's ends too, finds the turn.
+     */
+    @Test
+    void aLimbLyingAlongItsParentIsTurnedAboutTheEndOfTheirContact() {
+        double[] x = new double[1400], y = new double[1400];
+        int[] bar = new int[1400];
+        int n = 0;
+        for (int b = 1; b <= 2; b++) {
+            double x0 = b == 1 ? 0 : 100, x1 = b == 1 ? 260 : 200, top = b == 1 ? -10 : 12;
+            double bottom = top + (b == 1 ? 20 : 14);
+            for (double u = x0; u <= x1; u++) {
+                for (double v : new double[] {top, bottom}) {
+                    x[n] = u;
+                    y[n] = v;
+                    bar[n++] = b;
+                }
+            }
+            for (double v = top + 1; v < bottom; v++) {
+                for (double u : new double[] {x0, x1}) {
+                    x[n] = u;
+                    y[n] = v;
+                    bar[n++] = b;
+                }
+            }
+        }
+        PointSet p1 = new PointSet(java.util.Arrays.copyOf(x, n), java.util.Arrays.copyOf(y, n));
+        RigidTransform hinge = RigidTransform.rotationAbout(Math.toRadians(60), 100, 12);
+        double[] x2 = new double[n], y2 = new double[n];
+        for (int i = 0; i < n; i++) {
+            RigidTransform t = bar[i] == 1 ? RigidTransform.IDENTITY : hinge;
+            x2[i] = t.applyX(p1.x(i), p1.y(i));
+            y2[i] = t.applyY(p1.x(i), p1.y(i));
+        }
+        PointSet p2 = new PointSet(x2, y2);
+        MotionEnergy data = new MotionEnergy(new CurveDistance(p1, 3), new CurveDistance(p2, 3), 0.5);
+        NeighbourGraph graph = NeighbourGraph.of(p1, p2, 8, 2.5, 2);
+        Kinematics kin = new Kinematics(data, graph, 10, 1);
+        Kinematics.Contacts contacts = Kinematics.Contacts.of(graph, p1, bar, 3);
+        assertEquals(150, contacts.x(1, 2), 2);
+        int[] second = org.rigidparts.core.IntList.indicesOf(bar, 2);
+        RigidTransform aboutMean = kin.jointRotation(second, RigidTransform.IDENTITY, contacts.x(1, 2),
+                contacts.y(1, 2));
+        RigidTransform hinged = kin.hingedMotion(second, RigidTransform.IDENTITY, 1, 2, contacts);
+        assertTrue(Math.hypot(aboutMean.applyX(200, 26) - hinge.applyX(200, 26),
+                aboutMean.applyY(200, 26) - hinge.applyY(200, 26)) > 5, "the turn about mid-bar lands near the hinge's");
+        assertEquals(60, hinged.angleDegrees(), 0.5);
+        assertEquals(0, Math.hypot(hinged.applyX(200, 26) - hinge.applyX(200, 26),
+                hinged.applyY(200, 26) - hinge.applyY(200, 26)), 1);
+    }
 }

@@ -22,13 +22,13 @@ import org.rigidparts.generate.GeneratedCase;
 import org.rigidparts.generate.Splits;
 
 /**
- * Pair 39 of the tune split: a legged body of eight true parts, traced with
- * gaps. The greedy first choice leads the search to seven motions, one leg
- * short; a start with one of its picks barred finds all eight parts at a
- * lower energy (accuracy 0.961).
+ * Pair 223 of the tune split: a legged body of ten true parts, drawn dense.
+ * The greedy first choice leads the search to three motions, most legs
+ * short; a start with one of its picks barred finds all ten parts at a
+ * lower energy (accuracy 0.963).
  */
 class RestartedSelectionTest {
-    private final GeneratedCase pair = CaseGenerator.generate(Splits.spec(Splits.Split.TUNE, 39));
+    private final GeneratedCase pair = CaseGenerator.generate(Splits.spec(Splits.Split.TUNE, 223));
     private final PointSet p1 = pair.pose(1).points();
     private final PointSet p2 = pair.pose(2).points();
     private final SegmentationOptions options = SegmentationOptions.defaults();
@@ -40,16 +40,16 @@ class RestartedSelectionTest {
         MotionSelection.Result one = run(model, single);
         MotionSelection.Result best = run(model, null);
         double e1 = single.energyOf(one.labels, motions(one)), e2 = single.energyOf(best.labels, motions(best));
-        assertEquals(7, used(one), "the first start alone keeps seven motions");
-        assertEquals(8, used(best), "the restarts keep eight");
+        assertEquals(3, used(one), "the first start alone keeps three motions");
+        assertEquals(10, used(best), "the restarts keep ten");
         assertTrue(e2 < e1, "the restarts' answer costs less: " + e2 + " against " + e1);
     }
 
     @Test
-    void theMethodFindsAllEightParts() {
+    void theMethodFindsAllTenParts() {
         GroundTruth truth = pair.truth();
         Score s = Benchmark.score(pair.spec().name(), p1, p2, truth, Method.ENERGY, options);
-        assertEquals(8, s.predictedParts());
+        assertEquals(10, s.predictedParts());
         assertTrue(s.accuracy() >= 0.95, "accuracy " + s.accuracy());
     }
 
