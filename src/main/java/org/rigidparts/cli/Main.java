@@ -28,6 +28,8 @@ public final class Main {
             "            [--method feature|linear|energy] [--csv FILE] [--markdown] [--threads N] [--verbose] [PARAMETERS]",
             "            CASE_OR_FOLDER...: runs the method on each case and scores it; the last line is",
             "                success K/N (P %): the pairs with the true part count and accuracy >= 0.90;",
+            "                before it, the segmentation's time per pair (median, 90th percentile, most; the",
+            "                CSV's millis column), best read from a run with --threads 1;",
             "            --labels LABELS.tif [--joints JOINTS.csv] CASE.tif",
             "                scores an existing label stack.",
             "            --method energy --proposals truth: the true motions of generated cases (their",

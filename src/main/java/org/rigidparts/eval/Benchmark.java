@@ -23,15 +23,16 @@ import org.rigidparts.select.FixedProposals;
 public final class Benchmark {
     public static final String CSV_HEADER =
             "case,method,accuracy,adjusted_rand,predicted_parts,true_parts,joint_error_px,scored_points,excluded_points,"
-                    + "resolution,explained,unlinked_sets,reliable,stopped_at_time_limit,accuracy_all,energy,truth_energy";
+                    + "resolution,explained,unlinked_sets,reliable,stopped_at_time_limit,accuracy_all,energy,truth_energy,millis";
 
     private Benchmark() {
     }
 
     public static Score score(String name, PointSet pose1, PointSet pose2, GroundTruth truth, Method method,
             SegmentationOptions options) {
+        long start = System.nanoTime();
         Segmentation s = RigidParts.segment(pose1, pose2, method, options);
-        Score score = Evaluator.evaluate(name, s, truth);
+        Score score = Evaluator.evaluate(name, s, truth).withMillis(msSince(start));
         return method == Method.ENERGY ? audited(score, pose1, pose2, options, s, truth) : score;
     }
 
@@ -56,9 +57,35 @@ public final class Benchmark {
             throw new InputException(name + " has no true motions (a -truth-motions.csv beside it); "
                     + "only generated cases have them.");
         }
+        long start = System.nanoTime();
         Segmentation s = EnergySegmentation.run(pose1, pose2, options, ProgressListener.NONE,
                 (o1, o2, r, scale, timer) -> new FixedProposals(truth.motions()));
-        return audited(Evaluator.evaluate(name, s, truth), pose1, pose2, options, s, truth);
+        return audited(Evaluator.evaluate(name, s, truth).withMillis(msSince(start)), pose1, pose2, options, s, truth);
+    }
+
+    private static double msSince(long startNanos) {
+        return (System.nanoTime() - startNanos) / 1e6;
+    }
+
+    /**
+     * "time per pair: median M ms, 90th percentile P ms, most X ms", over
+     * the timed scores (wall time of the segmentation alone, not of loading
+     * or scoring); empty when none was timed.
+     */
+    public static String timeLine(List<Score> scores) {
+        double[] ms = new double[scores.size()];
+        int n = 0;
+        for (Score s : scores) {
+            if (!Double.isNaN(s.millis())) {
+                ms[n++] = s.millis();
+            }
+        }
+        if (n == 0) {
+            return "";
+        }
+        Arrays.sort(ms, 0, n);
+        return String.format(Locale.ROOT, "time per pair: median %.0f ms, 90th percentile %.0f ms, most %.0f ms%n",
+                n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]), ms[(int) Math.ceil(0.9 * n) - 1], ms[n - 1]);
     }
 
     /**
@@ -77,7 +104,8 @@ public final class Benchmark {
         b.append(String.format(Locale.ROOT,
                 "%d cases; mean accuracy %.3f (%.3f over all points, the joint bands too); median accuracy %.3f%n",
                 scores.size(), mean(scores, false), mean(scores, true), median(scores)));
-        return b.append(auditLine(scores)).append(successLine(scores)).append('\n').toString();
+        return b.append(timeLine(scores)).append(auditLine(scores)).append(successLine(scores)).append('\n')
+                .toString();
     }
 
     /**
@@ -114,9 +142,10 @@ public final class Benchmark {
         b.append(String.format(Locale.ROOT,
                 "%n%d cases; mean accuracy %.3f (%.3f over all points); median accuracy %.3f; %s%n", scores.size(),
                 mean(scores, false), mean(scores, true), median(scores), successLine(scores)));
-        String audit = auditLine(scores);
-        if (!audit.isEmpty()) {
-            b.append('\n').append(audit);
+        for (String line : new String[] {timeLine(scores), auditLine(scores)}) {
+            if (!line.isEmpty()) {
+                b.append('\n').append(line);
+            }
         }
         for (int field = 0; field < SPLIT_FIELDS.length; field++) {
             String groups = groups(scores, field);
@@ -163,11 +192,12 @@ public final class Benchmark {
         StringBuilder b = new StringBuilder(CSV_HEADER).append('\n');
         for (Score s : scores) {
             boolean measured = !Double.isNaN(s.explained());
-            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s,%s,%s,%s,%.4f,%s,%s%n", s.name(), method,
+            b.append(String.format(Locale.ROOT, "%s,%s,%.4f,%.4f,%d,%d,%s,%d,%d,%.3f,%s,%s,%s,%s,%.4f,%s,%s,%s%n", s.name(), method,
                     s.accuracy(), s.adjustedRand(), s.predictedParts(), s.trueParts(), fmt(s.jointError()),
                     s.scoredPoints(), s.excludedPoints(), s.resolution(), share(s.explained()),
                     measured ? String.valueOf(s.unlinkedSets()) : "", measured ? (s.reliable() ? "yes" : "no") : "",
-                    s.stoppedAtTimeLimit() ? "yes" : "no", s.accuracyAll(), energy(s.energy()), energy(s.truthEnergy())));
+                    s.stoppedAtTimeLimit() ? "yes" : "no", s.accuracyAll(), energy(s.energy()), energy(s.truthEnergy()),
+                    Double.isNaN(s.millis()) ? "n/a" : String.format(Locale.ROOT, "%.0f", s.millis())));
         }
         File dir = file.getAbsoluteFile().getParentFile();
         if (dir != null && !dir.isDirectory() && !dir.mkdirs()) {

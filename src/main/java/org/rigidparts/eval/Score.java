@@ -18,16 +18,20 @@ public final class Score {
     /** The energy method's energy of its answer and of the truth (EnergyAudit); NaN when not priced. */
     private final double energy;
     private final double truthEnergy;
+    /** Wall time of the segmentation, ms; NaN when not timed. */
+    private final double millis;
 
     Score(String name, double accuracy, double accuracyAll, double adjustedRand, int predictedParts, int trueParts,
             double jointError, int scoredPoints, int excludedPoints, double resolution, double explained) {
         this(name, accuracy, accuracyAll, adjustedRand, predictedParts, trueParts, jointError, scoredPoints,
-                excludedPoints, resolution, explained, 0, false, Double.NaN, Double.NaN);
+                excludedPoints, resolution, explained, 0, false, Double.NaN, Double.NaN, Double.NaN);
     }
 
     private Score(String name, double accuracy, double accuracyAll, double adjustedRand, int predictedParts,
             int trueParts, double jointError, int scoredPoints, int excludedPoints, double resolution,
-            double explained, int unlinkedSets, boolean stoppedAtTimeLimit, double energy, double truthEnergy) {
+            double explained, int unlinkedSets, boolean stoppedAtTimeLimit, double energy, double truthEnergy,
+            double millis) {
+        this.millis = millis;
         this.energy = energy;
         this.truthEnergy = truthEnergy;
         this.accuracyAll = accuracyAll;
@@ -80,13 +84,26 @@ public final class Score {
      */
     Score withOwnFlags(int sets, boolean stopped) {
         return new Score(name, accuracy, accuracyAll, adjustedRand, predictedParts, trueParts, jointError,
-                scoredPoints, excludedPoints, resolution, explained, sets, stopped, energy, truthEnergy);
+                scoredPoints, excludedPoints, resolution, explained, sets, stopped, energy, truthEnergy, millis);
     }
 
     /** The same score with the energy of the answer and of the truth. */
     public Score withEnergies(double answer, double truth) {
         return new Score(name, accuracy, accuracyAll, adjustedRand, predictedParts, trueParts, jointError,
-                scoredPoints, excludedPoints, resolution, explained, unlinkedSets, stoppedAtTimeLimit, answer, truth);
+                scoredPoints, excludedPoints, resolution, explained, unlinkedSets, stoppedAtTimeLimit, answer, truth,
+                millis);
+    }
+
+    /** The same score of a segmentation that took this long, ms. */
+    public Score withMillis(double ms) {
+        return new Score(name, accuracy, accuracyAll, adjustedRand, predictedParts, trueParts, jointError,
+                scoredPoints, excludedPoints, resolution, explained, unlinkedSets, stoppedAtTimeLimit, energy,
+                truthEnergy, ms);
+    }
+
+    /** Wall time of the segmentation, ms, from its call to its result; NaN when not timed. */
+    public double millis() {
+        return millis;
     }
 
     /** The energy method's energy of its answer (see EnergyAudit); NaN when not priced. */

@@ -7,7 +7,7 @@ import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
-/** The tables of evaluate: the success line last, and split pairs summed up by family, tier and sampling. */
+/** The tables of evaluate: the success line last, times, and split pairs summed up by family, tier and sampling. */
 class BenchmarkTest {
     private static Score score(String name, double accuracy, int parts, int trueParts) {
         return new Score(name, accuracy, accuracy - 0.05, 0.9, parts, trueParts, 1.0, 100, 10, 1.0, Double.NaN);
@@ -39,6 +39,19 @@ class BenchmarkTest {
         String[] lines = Benchmark.table("energy", priced).split("\n");
         assertEquals("success 1/4 (25.0 %)", lines[lines.length - 1], "the success line stays last");
         assertEquals("", Benchmark.auditLine(scores), "nothing priced, no line");
+    }
+
+    @Test
+    void timedPairsGiveTheMedianTheNinetiethPercentileAndTheSlowest() {
+        List<Score> timed = new java.util.ArrayList<>();
+        for (int i = 1; i <= 10; i++) {
+            timed.add(score("p" + i, 0.95, 3, 3).withMillis(100.0 * i));
+        }
+        timed.add(score("untimed", 0.95, 3, 3));
+        assertEquals("time per pair: median 550 ms, 90th percentile 900 ms, most 1000 ms\n", Benchmark.timeLine(timed));
+        String[] lines = Benchmark.table("energy", timed).split("\n");
+        assertEquals("success 11/11 (100.0 %)", lines[lines.length - 1], "the success line stays last");
+        assertEquals("", Benchmark.timeLine(scores), "nothing timed, no line");
     }
 
     @Test
