@@ -17,7 +17,7 @@ public class PipelineBenchmark extends PairTiming {
     @Param({"ab3", "puppet", "1000", "10000", "100000", "200000"})
     public String workload;
 
-    @Param({"feature", "linear"})
+    @Param({"feature", "energy", "linear"})
     public String method;
 
     private PointSet[] poses;

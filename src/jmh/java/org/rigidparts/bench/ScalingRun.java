@@ -53,7 +53,7 @@ public final class ScalingRun {
         }
         File jmhCsv = new File(args[0]);
         File docs = new File(args[1]);
-        Method[] methods = {Method.FEATURE, Method.LINEAR};
+        Method[] methods = {Method.FEATURE, Method.ENERGY, Method.LINEAR};
         double[][] millis = new double[methods.length][SIZES.length];
         double[][] heapMb = new double[methods.length][SIZES.length];
         int[] points = new int[SIZES.length];
@@ -217,7 +217,7 @@ public final class ScalingRun {
             }
         }
         plot.setLimits(points[0] * 0.8, points[points.length - 1] * 1.25, lo / 2, hi * 2);
-        Color[] colours = {new Color(0xd62728), new Color(0x1f77b4)};
+        Color[] colours = {new Color(0xd62728), new Color(0x2ca02c), new Color(0x1f77b4)};
         StringBuilder legend = new StringBuilder();
         for (int m = 0; m < methods.length; m++) {
             plot.setColor(colours[m]);
@@ -226,7 +226,7 @@ public final class ScalingRun {
             legend.append(methods[m].key()).append(" pipeline\n");
         }
         plot.setColor(Color.black);
-        plot.addLegend(legend.toString().trim(), "top-left");
+        plot.addLegend(legend.toString().trim(), "bottom-right");
         ImagePlus imp = plot.getImagePlus();
         png.getParentFile().mkdirs();
         new ij.io.FileSaver(imp).saveAsPng(png.getPath());
@@ -282,12 +282,12 @@ public final class ScalingRun {
             StringBuilder b = new StringBuilder();
             b.append("Measured by JMH (").append(machine()).append("; one thread, warm JVM; ")
                     .append("ms per pose pair, mean ± 99.9 % interval, and the median).\n\n");
-            b.append("| workload | feature: mean | feature: median | linear: mean | linear: median ")
-                    .append("| thesis's settings: mean | thesis's settings: median |\n");
-            b.append("|---|---:|---:|---:|---:|---:|---:|\n");
+            b.append("| workload | feature: mean | feature: median | energy: mean | energy: median ")
+                    .append("| linear: mean | linear: median | thesis's settings: mean | thesis's settings: median |\n");
+            b.append("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
             for (java.util.Map.Entry<String, java.util.Map<String, String[]>> e : pipelines.entrySet()) {
                 b.append("| ").append(workloadName(e.getKey())).append(" |");
-                for (String m : new String[] {"feature", "linear", "thesis"}) {
+                for (String m : new String[] {"feature", "energy", "linear", "thesis"}) {
                     String[] c = e.getValue().get(m);
                     b.append(c == null ? " | |" : " " + c[0] + " ± " + c[1] + " | " + c[2] + " |");
                 }
