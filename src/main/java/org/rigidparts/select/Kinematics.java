@@ -193,7 +193,7 @@ final class Kinematics {
         double best = Double.POSITIVE_INFINITY, bestAngle = 0;
         for (int step = 0; step < 180; step++) {
             double angle = Math.toRadians(2 * step);
-            double c = data.cost(parent.after(RigidTransform.rotationAbout(angle, x, y)), nodes1, whole);
+            double c = data.costBelow(parent.after(RigidTransform.rotationAbout(angle, x, y)), nodes1, whole, best);
             if (c < best) {
                 best = c;
                 bestAngle = angle;
@@ -202,7 +202,7 @@ final class Kinematics {
         double centre = bestAngle;
         for (int step = -3; step <= 3; step++) {
             double angle = centre + Math.toRadians(0.5 * step);
-            double c = data.cost(parent.after(RigidTransform.rotationAbout(angle, x, y)), nodes1, whole);
+            double c = data.costBelow(parent.after(RigidTransform.rotationAbout(angle, x, y)), nodes1, whole, best);
             if (c < best) {
                 best = c;
                 bestAngle = angle;

@@ -148,6 +148,24 @@ final class MotionEnergy {
         return sum;
     }
 
+    /**
+     * As {@link #cost}, but the sum stops once it reaches {@code bound}: a
+     * search for the cheapest motion needs no more of a motion already as
+     * dear as its best. Below the bound the same number as cost; at or above
+     * it some number at least the bound (costs are never negative).
+     */
+    double costBelow(RigidTransform t, int[] nodes, Target target, double bound) {
+        RigidTransform back = t.inverse();
+        double sum = 0;
+        for (int node : nodes) {
+            sum += nodeCost(t, back, node, target);
+            if (sum >= bound) {
+                return sum;
+            }
+        }
+        return sum;
+    }
+
     /** One node's cost under t (whose inverse is {@code back}). */
     private double nodeCost(RigidTransform t, RigidTransform back, int node, Target target) {
         double cap = cutoff(), d;

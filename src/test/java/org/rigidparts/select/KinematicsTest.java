@@ -33,6 +33,20 @@ class KinematicsTest {
         assertEquals(0, Kinematics.gap(RigidTransform.IDENTITY, t, TwoBars.JOINT_X, 0), 1e-6);
     }
 
+    @Test
+    void aBoundedCostIsTheCostBelowItsBoundAndAtLeastTheBoundAbove() {
+        int[][] truth = new int[2][];
+        PointSet[] p = TwoBars.make(30, truth);
+        MotionEnergy data = new MotionEnergy(new CurveDistance(p[0], 3), new CurveDistance(p[1], 3), 0.5);
+        int[] second = org.rigidparts.core.IntList.indicesOf(truth[0], 2);
+        MotionEnergy.Target whole = data.wholeHulls();
+        double full = data.cost(RigidTransform.IDENTITY, second, whole);
+        assertTrue(full > 10, "the second bar turned by 30 degrees is not where it was");
+        assertEquals(full, data.costBelow(RigidTransform.IDENTITY, second, whole, full + 1), 0.0);
+        double cut = data.costBelow(RigidTransform.IDENTITY, second, whole, full / 2);
+        assertTrue(cut >= full / 2 && cut <= full, "stopped once at the bound: " + cut);
+    }
+
     /**
      * A bar lying along its parent in pose 1, 2 px from it over x 100..200,
      * hinged at its left end, turned by 60 degrees in pose 2: the contact's
