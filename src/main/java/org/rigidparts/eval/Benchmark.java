@@ -85,7 +85,7 @@ public final class Benchmark {
         }
         Arrays.sort(ms, 0, n);
         return String.format(Locale.ROOT, "time per pair: median %.0f ms, 90th percentile %.0f ms, most %.0f ms%n",
-                n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]), ms[(int) Math.ceil(0.9 * n) - 1], ms[n - 1]);
+                medianOfSorted(ms, n), ms[(int) Math.ceil(0.9 * n) - 1], ms[n - 1]);
     }
 
     /**
@@ -253,7 +253,11 @@ public final class Benchmark {
             a[i] = scores.get(i).accuracy();
         }
         Arrays.sort(a);
-        int n = a.length;
+        return medianOfSorted(a, a.length);
+    }
+
+    /** The median of the first n values of an ascending array; NaN for none. */
+    private static double medianOfSorted(double[] a, int n) {
         return n == 0 ? Double.NaN : (n % 2 == 1 ? a[n / 2] : 0.5 * (a[n / 2 - 1] + a[n / 2]));
     }
 }

@@ -184,12 +184,7 @@ final class MotionEnergy {
 
     /** The summed cost of some nodes under motion t against {@code target}. */
     double cost(RigidTransform t, int[] nodes, Target target) {
-        RigidTransform back = t.inverse();
-        double sum = 0;
-        for (int node : nodes) {
-            sum += nodeCost(t, back, node, target);
-        }
-        return sum;
+        return costBelow(t, nodes, target, Double.POSITIVE_INFINITY);
     }
 
     /**
